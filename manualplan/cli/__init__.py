@@ -1,0 +1,1 @@
+"""The `manualplan` command line: argument parsing and output formats only."""

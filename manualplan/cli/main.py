@@ -1,0 +1,64 @@
+"""Entry point of the `manualplan` console script.
+
+Each subcommand lives in its own module here, exposing `add_parser(subparsers)`
+and `run(args) -> int`. Modules import their stage lazily inside `run`, so
+`manualplan match` never pays for importing Drake.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from manualplan.errors import ManualplanError, SourceError
+
+# Subcommand name -> module under manualplan.cli.
+COMMANDS = {
+    "match": "match",
+    "surgery": "surgery",
+    "rules": "rules",
+    "parse": "parse",
+    "compile": "compile",
+    "simulate": "simulate",
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="manualplan",
+        description="Turn appliance-manual instructions into checked robot task plans.")
+    from manualplan import __version__
+    parser.add_argument("--version", action="version", version=f"manualplan {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+    for name, module in COMMANDS.items():
+        try:
+            mod = importlib.import_module(f"manualplan.cli.{module}")
+        except ModuleNotFoundError as e:
+            if e.name != f"manualplan.cli.{module}":
+                raise
+            continue  # that command is not built yet
+        mod.add_parser(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.run(args) or 0)
+    except ManualplanError as e:
+        # A SourceError already starts with file:line:col; anything else gets our prefix.
+        prefix = "" if isinstance(e, SourceError) else f"manualplan {args.command}: error: "
+        print(f"{prefix}{e}", file=sys.stderr)
+        return e.exit_code
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

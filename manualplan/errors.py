@@ -1,0 +1,77 @@
+"""User-facing errors.
+
+Every error a user can cause (a malformed rule, tree, manual or plan) is a
+ManualplanError. The CLI prints `str(error)` and exits with `exit_code`; it
+never shows a traceback for one of these.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+class ManualplanError(Exception):
+    """An error caused by the user's input, reported without a traceback."""
+
+    exit_code = 2
+
+
+@dataclass(frozen=True)
+class SourcePosition:
+    """A 1-based line and column in a named source (a file path or '<string>')."""
+
+    source: str
+    line: int
+    column: int
+
+    def __str__(self) -> str:
+        return f"{self.source}:{self.line}:{self.column}"
+
+
+def position_of(text: str, offset: int, source: str = "<string>") -> SourcePosition:
+    """The line and column of a character offset into `text`."""
+    offset = max(0, min(offset, len(text)))
+    line = text.count("\n", 0, offset) + 1
+    line_start = text.rfind("\n", 0, offset) + 1
+    return SourcePosition(source, line, offset - line_start + 1)
+
+
+def caret_excerpt(text: str, line: int, column: int) -> str:
+    """The offending line with a caret under `column` (both 1-based)."""
+    lines = text.splitlines() or [""]
+    if not 1 <= line <= len(lines):
+        return ""
+    shown = lines[line - 1].expandtabs(1)
+    return f"    {shown}\n    {' ' * (column - 1)}^"
+
+
+class SourceError(ManualplanError):
+    """An error at a position in a source text: `path:line:col: message`, the line and a caret."""
+
+    def __init__(self, message: str, *, source: str = "<string>", text: str = "",
+                 line: int = 1, column: int = 1, expected: str | None = None):
+        self.message = message
+        self.source = source
+        self.text = text
+        self.line = line
+        self.column = column
+        self.expected = expected
+        super().__init__(self._format())
+
+    @classmethod
+    def at_offset(cls, message: str, *, text: str, offset: int, source: str = "<string>",
+                  expected: str | None = None) -> "SourceError":
+        pos = position_of(text, offset, source)
+        return cls(message, source=source, text=text, line=pos.line, column=pos.column,
+                   expected=expected)
+
+    @property
+    def position(self) -> SourcePosition:
+        return SourcePosition(self.source, self.line, self.column)
+
+    def _format(self) -> str:
+        head = f"{self.position}: error: {self.message}"
+        if self.expected:
+            head += f"\n    expected {self.expected}"
+        excerpt = caret_excerpt(self.text, self.line, self.column) if self.text else ""
+        return f"{head}\n{excerpt}" if excerpt else head

@@ -1,0 +1,29 @@
+"""Reading users' files with clear errors instead of tracebacks."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from manualplan.errors import ManualplanError
+
+
+def read_text(path: str | Path) -> str:
+    """The UTF-8 text of `path` (a BOM is dropped); a clear error if it cannot be read."""
+    p = Path(path)
+    try:
+        data = p.read_bytes()
+    except FileNotFoundError:
+        raise ManualplanError(f"{p}: no such file") from None
+    except IsADirectoryError:
+        raise ManualplanError(f"{p}: is a directory, not a file") from None
+    except OSError as e:
+        raise ManualplanError(f"{p}: cannot read: {e.strerror}") from None
+    if b"\x00" in data[:8192]:
+        raise ManualplanError(f"{p}: looks like a binary file (it contains NUL bytes), not text")
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        raise ManualplanError(
+            f"{p}: not valid UTF-8 (byte 0x{data[e.start]:02x} at offset {e.start}); "
+            "save the file as UTF-8") from None
+    return text

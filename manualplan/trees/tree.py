@@ -1,0 +1,227 @@
+"""The one tree type every stage shares.
+
+A `Tree` is immutable and stored as flat arrays in preorder, so the matcher
+answers structural questions with integer comparisons instead of walking
+objects:
+
+- node 0 is the root; node `i`'s descendants are exactly `i+1 .. end[i]-1`,
+  so "i dominates j" is `i < j < end[i]`;
+- leaves (the words) are nodes too, as in Tregex; `leaf_lo[i]..leaf_hi[i]` is
+  the inclusive range of leaf positions (0-based, left to right) under `i`,
+  so "i precedes j" is `leaf_hi[i] < leaf_lo[j]`.
+
+Editing (Tsurgeon) happens on nested `(label, children)` values built with
+`to_nested`, and a new `Tree` is made from the result.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+from typing import Union
+
+# A nested tree: a leaf is its word (a str); an inner node is (label, [children]).
+Nested = Union[str, tuple[str, list["Nested"]]]
+
+
+class Tree:
+    __slots__ = ("labels", "parent", "children", "end", "depth", "leaf_lo", "leaf_hi",
+                 "child_index", "leaf_nodes", "_label_index", "_hash")
+
+    def __init__(self, nested: Nested):
+        labels: list[str] = []
+        parent: list[int] = []
+        children: list[list[int]] = []
+        depth: list[int] = []
+        child_index: list[int] = []
+        leaf_nodes: list[int] = []
+        # Iterative preorder walk: deep trees must not hit Python's recursion limit.
+        stack: list[tuple[Nested, int, int, int]] = [(nested, -1, 0, 0)]
+        while stack:
+            node, par, dep, idx = stack.pop()
+            me = len(labels)
+            parent.append(par)
+            depth.append(dep)
+            child_index.append(idx)
+            children.append([])
+            if par >= 0:
+                children[par].append(me)
+            if isinstance(node, str) or not node[1]:
+                # A childless node, `(baz)`, is a leaf, as Stanford's reader takes it.
+                labels.append(node if isinstance(node, str) else node[0])
+                leaf_nodes.append(me)
+            else:
+                label, kids = node
+                labels.append(label)
+                for k in range(len(kids) - 1, -1, -1):
+                    stack.append((kids[k], me, dep + 1, k))
+        n = len(labels)
+        end = list(range(1, n + 1))
+        leaf_lo = [0] * n
+        leaf_hi = [0] * n
+        position = {node: pos for pos, node in enumerate(leaf_nodes)}
+        for i in range(n - 1, -1, -1):
+            kids = children[i]
+            if kids:
+                end[i] = end[kids[-1]]
+                leaf_lo[i] = leaf_lo[kids[0]]
+                leaf_hi[i] = leaf_hi[kids[-1]]
+            else:
+                leaf_lo[i] = leaf_hi[i] = position[i]
+        self.labels: tuple[str, ...] = tuple(labels)
+        self.parent: tuple[int, ...] = tuple(parent)
+        self.children: tuple[tuple[int, ...], ...] = tuple(tuple(k) for k in children)
+        self.end: tuple[int, ...] = tuple(end)
+        self.depth: tuple[int, ...] = tuple(depth)
+        self.leaf_lo: tuple[int, ...] = tuple(leaf_lo)
+        self.leaf_hi: tuple[int, ...] = tuple(leaf_hi)
+        self.child_index: tuple[int, ...] = tuple(child_index)
+        self.leaf_nodes: tuple[int, ...] = tuple(leaf_nodes)
+        self._label_index: dict[str, tuple[int, ...]] | None = None
+        self._hash: int | None = None
+
+    # -- construction ---------------------------------------------------------
+    @classmethod
+    def leaf(cls, word: str) -> "Tree":
+        return cls(word)
+
+    @classmethod
+    def node(cls, label: str, children: Sequence["Tree | str"]) -> "Tree":
+        return cls((label, [c.to_nested() if isinstance(c, Tree) else c for c in children]))
+
+    @classmethod
+    def from_ptb(cls, text: str, source: str = "<string>") -> "Tree":
+        """The single tree in `text` (PTB brackets); errors name source:line:col."""
+        from manualplan.trees.ptb import read_tree
+        return read_tree(text, source)
+
+    @classmethod
+    def from_nltk(cls, tree) -> "Tree":
+        def convert(t) -> Nested:
+            if isinstance(t, str):
+                return t
+            return (t.label(), [convert(c) for c in t])
+        return cls(convert(tree))
+
+    # -- basic queries --------------------------------------------------------
+    def __len__(self) -> int:
+        return len(self.labels)
+
+    @property
+    def label(self) -> str:
+        return self.labels[0]
+
+    def is_leaf(self, i: int) -> bool:
+        return not self.children[i]
+
+    def is_preterminal(self, i: int) -> bool:
+        kids = self.children[i]
+        return len(kids) == 1 and not self.children[kids[0]]
+
+    def words(self, i: int = 0) -> list[str]:
+        return [self.labels[j] for j in self.leaf_nodes[self.leaf_lo[i]:self.leaf_hi[i] + 1]]
+
+    def preterminals(self, i: int = 0) -> list[int]:
+        """The preterminal (tag) nodes under `i`, left to right."""
+        return [self.parent[leaf] for leaf in self.leaf_nodes[self.leaf_lo[i]:self.leaf_hi[i] + 1]
+                if self.parent[leaf] >= 0]
+
+    def tagged_words(self, i: int = 0) -> list[tuple[str, str]]:
+        return [(self.labels[self.children[p][0]], self.labels[p]) for p in self.preterminals(i)
+                if len(self.children[p]) == 1]
+
+    def dominates(self, i: int, j: int) -> bool:
+        return i < j < self.end[i]
+
+    def nodes_labelled(self, label: str) -> tuple[int, ...]:
+        """All nodes whose label is exactly `label`, in preorder."""
+        index = self._label_index
+        if index is None:
+            built: dict[str, list[int]] = {}
+            for i, lab in enumerate(self.labels):
+                built.setdefault(lab, []).append(i)
+            index = self._label_index = {k: tuple(v) for k, v in built.items()}
+        return index.get(label, ())
+
+    def subtree(self, i: int) -> "Tree":
+        return self if i == 0 else Tree(self.to_nested(i))
+
+    def iter_subtrees(self) -> Iterator[int]:
+        return iter(range(len(self.labels)))
+
+    # -- conversion -----------------------------------------------------------
+    def to_nested(self, i: int = 0) -> Nested:
+        # Built bottom-up over the preorder range: no recursion, so deep trees are fine.
+        built: dict[int, Nested] = {}
+        for n in range(self.end[i] - 1, i - 1, -1):
+            kids = self.children[n]
+            built[n] = self.labels[n] if not kids else (self.labels[n], [built.pop(k) for k in kids])
+        return built[i]
+
+    def to_nltk(self, i: int = 0):
+        import nltk
+
+        def convert(n: Nested):
+            if isinstance(n, str):
+                return n
+            return nltk.Tree(n[0], [convert(c) for c in n[1]])
+        return convert(self.to_nested(i))
+
+    def to_ptb(self, i: int = 0) -> str:
+        """One-line Penn Treebank brackets: `(NP (DT the) (NN cup))`."""
+        out: list[str] = []
+        labels, children = self.labels, self.children
+        stack: list[int | None] = [i]
+        while stack:
+            n = stack.pop()
+            if n is None:
+                out.append(")")
+                continue
+            if out and out[-1] != "(":
+                out.append(" ")
+            kids = children[n]
+            if not kids:
+                out.append(_escape(labels[n]))
+                continue
+            out.append("(")
+            out.append(_escape(labels[n]))
+            stack.append(None)
+            stack.extend(reversed(kids))
+        return "".join(out)
+
+    def pretty(self, i: int = 0, indent: str = "  ") -> str:
+        """Indented brackets, one phrase per line, preterminals kept on one line."""
+        lines: list[str] = []
+
+        def walk(n: int, level: int) -> None:
+            if self.is_leaf(n) or self.is_preterminal(n) or all(self.is_leaf(k) for k in self.children[n]):
+                lines.append(indent * level + self.to_ptb(n))
+                return
+            lines.append(f"{indent * level}({_escape(self.labels[n])}")
+            for k in self.children[n]:
+                walk(k, level + 1)
+            lines[-1] += ")"
+
+        walk(i, 0)
+        return "\n".join(lines)
+
+    def __str__(self) -> str:
+        return self.to_ptb()
+
+    def __repr__(self) -> str:
+        return f"Tree.from_ptb({self.to_ptb()!r})"
+
+    def __eq__(self, other: object) -> bool:
+        return (isinstance(other, Tree) and self.labels == other.labels
+                and self.children == other.children)
+
+    def __hash__(self) -> int:
+        if self._hash is None:
+            self._hash = hash((self.labels, self.children))
+        return self._hash
+
+
+def _escape(label: str) -> str:
+    # PTB convention: brackets inside a word are written -LRB- / -RRB-.
+    if "(" in label or ")" in label or " " in label:
+        return label.replace("(", "-LRB-").replace(")", "-RRB-").replace(" ", "_")
+    return label
