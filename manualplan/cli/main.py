@@ -21,6 +21,9 @@ COMMANDS = {
     "parse": "parse",
     "compile": "compile",
     "simulate": "simulate",
+    "train-parser": "train_parser",
+    "eval-parser": "eval_parser",
+    "eval-compile": "eval_compile",
 }
 
 

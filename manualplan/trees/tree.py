@@ -25,7 +25,7 @@ Nested = Union[str, tuple[str, list["Nested"]]]
 
 class Tree:
     __slots__ = ("labels", "parent", "children", "end", "depth", "leaf_lo", "leaf_hi",
-                 "child_index", "leaf_nodes", "_label_index", "_hash")
+                 "child_index", "leaf_nodes", "_label_index", "_hash", "_memo")
 
     def __init__(self, nested: Nested):
         labels: list[str] = []
@@ -78,6 +78,19 @@ class Tree:
         self.leaf_nodes: tuple[int, ...] = tuple(leaf_nodes)
         self._label_index: dict[str, tuple[int, ...]] | None = None
         self._hash: int | None = None
+        self._memo: dict | None = None
+
+    def memo(self, key, build):
+        """A value derived from this (immutable) tree, built once by `build(self)` and kept:
+        head tables, leaf-edge indexes and the like, shared by every pattern run on it."""
+        memo = self._memo
+        if memo is None:
+            memo = self._memo = {}
+        try:
+            return memo[key]
+        except KeyError:
+            value = memo[key] = build(self)
+            return value
 
     # -- construction ---------------------------------------------------------
     @classmethod
@@ -136,11 +149,22 @@ class Tree:
         """All nodes whose label is exactly `label`, in preorder."""
         index = self._label_index
         if index is None:
+            index = self.label_index()
+        return index.get(label, ())
+
+    def label_index(self) -> dict[str, tuple[int, ...]]:
+        """Label -> the nodes carrying it, in preorder (built once; do not modify)."""
+        index = self._label_index
+        if index is None:
             built: dict[str, list[int]] = {}
             for i, lab in enumerate(self.labels):
-                built.setdefault(lab, []).append(i)
+                nodes = built.get(lab)
+                if nodes is None:
+                    built[lab] = [i]
+                else:
+                    nodes.append(i)
             index = self._label_index = {k: tuple(v) for k, v in built.items()}
-        return index.get(label, ())
+        return index
 
     def subtree(self, i: int) -> "Tree":
         return self if i == 0 else Tree(self.to_nested(i))

@@ -1,0 +1,121 @@
+"""`manualplan compile MANUAL`: a manual's text to a typed, checked task plan."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("compile", help="compile a manual into a task plan",
+                       description="Segment, parse, run the rules and compile a manual into a plan.")
+    p.add_argument("file", help="the manual (UTF-8 text)")
+    p.add_argument("--rules", metavar="DIR", help="rule directory or file (default: the shipped rules/)")
+    p.add_argument("--parser", choices=["pcfg", "stanza"], default="pcfg")
+    p.add_argument("--stanza-dir", metavar="DIR", help="local stanza resources (no download)")
+    p.add_argument("--format", choices=["table", "json", "yaml"], default="table")
+    p.add_argument("-o", "--output", metavar="OUT", help="write the plan here instead of stdout")
+    p.add_argument("--explain", action="store_true",
+                   help="per sentence: the tree, the pruned tree, and which rule made which step")
+    p.add_argument("--no-cache", action="store_true", help="don't read or write the parse cache")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from manualplan.plan.pipeline import compile_file
+
+    options = {"resources_dir": args.stanza_dir} if args.parser == "stanza" and args.stanza_dir else {}
+    outcome = compile_file(args.file, rules_dir=args.rules, parser_name=args.parser,
+                           use_cache=not args.no_cache, parser_options=options)
+    plan = outcome.plan
+    if args.format == "json":
+        text = json.dumps(plan.to_json(), indent=2, ensure_ascii=False) + "\n"
+    elif args.format == "yaml":
+        import yaml
+        text = yaml.safe_dump(plan.to_json(), sort_keys=False, allow_unicode=True, width=100)
+    else:
+        text = render_table(plan)
+    if args.explain:
+        text = render_explanation(outcome) + "\n" + text
+    if args.output:
+        from pathlib import Path
+        Path(args.output).write_text(text, encoding="utf-8")
+    else:
+        sys.stdout.write(text)
+    return 1 if any(d.severity == "error" for d in plan.diagnostics) else 0
+
+
+def _object_text(obj) -> str:
+    return obj.name if obj else "—"
+
+
+def render_table(plan) -> str:
+    """A table like the method's Table 1, then prohibitions and diagnostics."""
+    rows = [("No.", "Action", "Object", "Location", "Notes")]
+    for step in plan.steps:
+        notes = []
+        if step.implied:
+            notes.append("implied")
+        if step.times != 1:
+            notes.append(f"×{step.times}")
+        if step.condition:
+            notes.append(f"if: {step.condition}")
+        if step.until:
+            notes.append(f"until: {step.until}")
+        location = f"{step.location.relation} {step.location.object.name}" if step.location else ""
+        rows.append((str(step.sentence or ""), step.action, _object_text(step.object), location,
+                     "; ".join(notes)))
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    lines = []
+    if plan.title:
+        lines.append(f"Task: {plan.title}")
+    for n, row in enumerate(rows):
+        lines.append("  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip())
+        if n == 0:
+            lines.append("  ".join("-" * w for w in widths))
+    if plan.constraints:
+        lines.append("")
+        lines.append("Prohibitions:")
+        for c in plan.constraints:
+            lines.append(f"  {c.sentence}: do not {c.action} {_object_text(c.object)}")
+    if plan.diagnostics:
+        lines.append("")
+        lines.append("Diagnostics:")
+        for d in plan.diagnostics:
+            where = f"sentence {d.sentence}" if d.sentence else "document"
+            span = f" [{d.span[0]}:{d.span[1]}]" if d.span else ""
+            lines.append(f"  {d.severity}: {where}{span}: {d.message}")
+    return "\n".join(lines) + "\n"
+
+
+def render_explanation(outcome) -> str:
+    steps_by_sentence: dict[int, list] = {}
+    for step in outcome.plan.steps:
+        steps_by_sentence.setdefault(step.sentence, []).append(step)
+    out = []
+    for trace in outcome.traces:
+        out.append(f"== sentence {trace.index}: {trace.text}")
+        out.append("tree:")
+        out.append(_indent(trace.tree.pretty()))
+        out.append("pruned:")
+        out.append(_indent(trace.pruned.pretty() if trace.pruned is not None else "(pruned away)"))
+        if trace.fired:
+            out.append("rules fired:")
+            for f in trace.fired:
+                out.append(f"  {_describe_firing(f)}")
+        for step in steps_by_sentence.get(trace.index, []):
+            out.append(f"step {step.id}: {step.action} {_object_text(step.object)}  <- {step.rule}")
+        out.append("")
+    return "\n".join(out)
+
+
+def _describe_firing(firing) -> str:
+    stage = getattr(firing, "stage", "")
+    rule = getattr(firing, "rule", "")
+    before = getattr(firing, "before", "") or getattr(firing, "subtree", "")
+    return f"[{stage}] {rule}: {before}"
+
+
+def _indent(text: str) -> str:
+    return "\n".join("  " + line for line in text.splitlines())

@@ -1,0 +1,64 @@
+"""`manualplan eval-compile DIR`: step precision, recall and F1 over the regression manuals."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("eval-compile", help="score compile against expected plans",
+                       description="Compile every NAME.txt in DIR that has a NAME.expected.yaml "
+                                   "and report step precision, recall and F1.")
+    p.add_argument("directory", nargs="?", default="tests/data/manuals")
+    p.add_argument("--rules", metavar="DIR")
+    p.add_argument("--parser", choices=["pcfg", "stanza"], default="pcfg")
+    p.add_argument("-v", "--verbose", action="store_true", help="list every miss and attribute error")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    import yaml
+
+    from manualplan.errors import ManualplanError
+    from manualplan.io import read_text
+    from manualplan.parse import ParseCache, get_parser
+    from manualplan.plan.evaluate import Totals, score_plan
+    from manualplan.plan.pipeline import DEFAULT_RULES, compile_text
+    from manualplan.rules import load_rules
+
+    directory = Path(args.directory)
+    manuals = sorted(p for p in directory.glob("*.txt") if p.with_suffix(".expected.yaml").exists())
+    if not manuals:
+        raise ManualplanError(f"{directory}: no NAME.txt with a NAME.expected.yaml beside it")
+    rules = load_rules(Path(args.rules) if args.rules else DEFAULT_RULES)
+    parser = get_parser(args.parser)
+    cache = ParseCache.default()
+    scores = []
+    for path in manuals:
+        expected = yaml.safe_load(read_text(path.with_suffix(".expected.yaml"))) or {}
+        plan = compile_text(read_text(path), str(path), rules=rules, parser=parser, cache=cache).plan
+        scores.append(score_plan(path.stem, plan, expected))
+    totals = Totals(tuple(scores))
+    out = sys.stdout
+    out.write(f"{'manual':<18} {'tp':>4} {'pred':>5} {'gold':>5}  attr-errors\n")
+    for s in scores:
+        out.write(f"{s.name:<18} {s.true_positives:>4} {s.predicted:>5} {s.expected:>5}  "
+                  f"{len(s.attribute_errors)}\n")
+        if args.verbose:
+            for key in s.missing:
+                out.write(f"    missing  {key}\n")
+            for key in s.spurious:
+                out.write(f"    spurious {key}\n")
+            for err in s.attribute_errors:
+                out.write(f"    attr     {err}\n")
+    ctp = sum(s.constraint_tp for s in scores)
+    cpred = sum(s.constraint_predicted for s in scores)
+    cgold = sum(s.constraint_expected for s in scores)
+    out.write(f"\nsteps: precision {totals.precision:.3f}  recall {totals.recall:.3f}  "
+              f"F1 {totals.f1:.3f}  ({sum(s.expected for s in scores)} expected steps, "
+              f"{len(scores)} manuals)\n")
+    out.write(f"prohibitions: {ctp} of {cgold} found, {cpred - ctp} spurious\n")
+    out.write(f"attribute errors on matched steps: {totals.attribute_errors}\n")
+    return 0

@@ -1,0 +1,57 @@
+"""`manualplan match PATTERN TREEFILE`: every Tregex match over a file of PTB trees."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+
+def add_parser(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "match", help="print every Tregex match of a pattern over PTB trees",
+        description="Print every match of a Tregex pattern over a file of Penn Treebank trees, "
+                    "one matched subtree per line, in Tregex's order and multiplicity.")
+    parser.add_argument("pattern", help="a Tregex pattern, e.g. 'VP < (VB $+ NP=obj)'")
+    parser.add_argument("treefile", help="file of bracketed trees (any whitespace between them); - for stdin")
+    out = parser.add_mutually_exclusive_group()
+    out.add_argument("--json", action="store_true",
+                     help="one JSON object per match: tree index, leaf span, label, named nodes")
+    out.add_argument("--count", action="store_true", help="print only the number of matches")
+    parser.set_defaults(run=run)
+
+
+def _span(tree, node: int) -> list:
+    return [tree.leaf_lo[node], tree.leaf_hi[node]]
+
+
+def run(args: argparse.Namespace) -> int:
+    from manualplan.rules.matcher import compile_pattern
+    from manualplan.trees.ptb import TreeSyntaxError, read_tree_file, read_trees
+
+    pattern = compile_pattern(args.pattern, source="<pattern>")
+    if args.treefile == "-":
+        text = sys.stdin.read()
+        trees = read_trees(text, "<stdin>")
+        if not trees:
+            raise TreeSyntaxError("no trees in the input", source="<stdin>", text=text)
+    else:
+        trees = read_tree_file(args.treefile)
+    write = sys.stdout.write
+    total = 0
+    for i, tree in enumerate(trees):
+        for m in pattern.matches(tree):
+            total += 1
+            if args.count:
+                continue
+            if args.json:
+                row = {"tree": i, "node": _span(tree, m.node), "label": tree.labels[m.node],
+                       "names": {k: _span(tree, v) + [tree.labels[v]] for k, v in m.names.items()}}
+                if m.variables:
+                    row["variables"] = m.variables
+                write(json.dumps(row, ensure_ascii=False) + "\n")
+            else:
+                write(tree.to_ptb(m.node) + "\n")
+    if args.count:
+        write(f"{total}\n")
+    return 0

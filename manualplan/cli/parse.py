@@ -1,0 +1,108 @@
+"""`manualplan parse FILE`: one constituency tree per sentence of a manual.
+
+Output forms:
+- ptb (default): one tree per line, nothing else, so the output reads back as
+  a tree file (`manualplan match PATTERN out.mrg`);
+- pretty: `# title: ...` first when the manual has one, then per sentence a
+  `# sentence N (step S): text` comment line and the indented tree;
+- json: JSON Lines, one object per sentence (index, text, span, marker, step,
+  tokens with spans, tree, warnings, fallback, parser, model, source, title).
+
+Warnings (e.g. a sentence that got a flat fallback tree) go to stderr as
+`FILE:line:col: warning: ...`. Exit status: 0 all parsed, 1 some sentence
+needed a fallback tree (all trees are still printed), 2 unusable input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("parse", help="print a constituency tree for each sentence of a manual",
+                       description="Segment a manual into sentences and print one parse tree "
+                                   "per sentence.",
+                       epilog="The title line is not a sentence; --format pretty shows it as "
+                              "'# title: ...'. Warnings go to stderr. Exit status: 0 every "
+                              "sentence parsed, 1 some sentence got only a fallback "
+                              "(e.g. flat) tree, "
+                              "2 unusable input.")
+    p.add_argument("file", metavar="FILE", help="the manual (UTF-8 text)")
+    p.add_argument("--pretokenized", action="store_true",
+                   help="FILE holds one sentence per line, tokens separated by spaces")
+    p.add_argument("--format", choices=["ptb", "pretty", "json"], default="ptb",
+                   help="ptb: one tree per line (default); pretty: indented; json: JSON Lines")
+    p.add_argument("--parser", choices=["pcfg", "stanza"], default="pcfg")
+    p.add_argument("--stanza-dir", metavar="DIR",
+                   help="local stanza resources for --parser stanza (nothing is downloaded)")
+    p.add_argument("--no-cache", action="store_true", help="don't read or write the parse cache")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from manualplan.errors import ManualplanError, position_of
+    from manualplan.io import read_text
+    from manualplan.parse import ParseCache, get_parser, parse_document
+    from manualplan.text import pretokenized, segment
+
+    text = read_text(args.file)
+    doc = (pretokenized if args.pretokenized else segment)(text, args.file)
+    if not doc.sentences:
+        raise ManualplanError(_no_sentences(args.file, doc))
+
+    def warn(message: str) -> None:
+        print(f"manualplan parse: warning: {message}", file=sys.stderr)
+
+    stanza = args.parser == "stanza" and args.stanza_dir
+    options = {"resources_dir": args.stanza_dir} if stanza else {}
+    parser = get_parser(args.parser, **options)
+    cache = None if args.no_cache else ParseCache.default(warn=warn)
+    try:
+        parsed = parse_document(doc, parser, cache)
+    finally:
+        if cache is not None:
+            cache.close()
+
+    out = sys.stdout
+    if args.format == "pretty" and doc.title:
+        out.write(f"# title: {doc.title}\n")
+    for n, item in enumerate(parsed):
+        for message in item.warnings:
+            where = position_of(doc.text, item.sentence.span[0], doc.source)
+            print(f"{where}: warning: sentence {item.sentence.index}: {message}", file=sys.stderr)
+        if args.format == "ptb":
+            out.write(item.tree.to_ptb() + "\n")
+        elif args.format == "pretty":
+            if n:
+                out.write("\n")
+            out.write(f"# {_heading(item.sentence)}\n{item.tree.pretty()}\n")
+        else:
+            out.write(json.dumps(sentence_json(doc, item, parser), ensure_ascii=False) + "\n")
+    return 1 if any(item.fallback for item in parsed) else 0
+
+
+def sentence_json(doc, item, parser) -> dict:
+    s = item.sentence
+    return {
+        "source": doc.source, "title": doc.title, "index": s.index, "text": s.text,
+        "span": list(s.span), "marker": s.marker, "step": s.step,
+        "tokens": [{"text": t.text, "original": t.original, "span": list(t.span)}
+                   for t in s.tokens],
+        "tree": item.tree.to_ptb(), "warnings": list(item.warnings), "fallback": item.fallback,
+        "parser": parser.name, "model": parser.model,
+    }
+
+
+def _heading(sentence) -> str:
+    step = f" (step {sentence.step})" if sentence.step is not None else ""
+    text = " ".join(sentence.text.split())
+    return f"sentence {sentence.index}{step}: {text}"
+
+
+def _no_sentences(path: str, doc) -> str:
+    if doc.title:
+        return (f"no sentences in {path}: its only line, {doc.title!r}, reads as a title; "
+                "end it with '.' to parse it as a sentence")
+    return f"no sentences in {path}"

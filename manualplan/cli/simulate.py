@@ -1,0 +1,129 @@
+"""`manualplan simulate PLAN.json|MANUAL.txt --world worlds/X.yaml`: a simulated PR2 carries
+out the plan with physics, step by step, and reports what each step achieved."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from manualplan.errors import ManualplanError
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "simulate", help="execute a plan on a simulated PR2 (Drake) and check each step",
+        description="Run a plan (or a manual, compiled first) on a simulated PR2 in a world; "
+                    "exit 1 when a step failed.")
+    p.add_argument("plan", help="a plan (manualplan.plan/1 JSON) or a manual (text) to compile")
+    p.add_argument("--world", required=True, metavar="WORLD.yaml",
+                   help="the world: Drake model directives plus the manualplan manifest")
+    p.add_argument("--format", choices=["table", "json"], default="table")
+    p.add_argument("--meshcat", action="store_true",
+                   help="serve Drake's Meshcat view on localhost and print its URL")
+    p.add_argument("--record", metavar="FILE.html", help="write a standalone replay (Meshcat HTML)")
+    p.add_argument("--drake-models", metavar="DIR",
+                   help="local copy of Drake's drake_models package (else MANUALPLAN_DRAKE_MODELS, "
+                        "else Drake fetches it)")
+    p.add_argument("--time-step", type=float, default=None, metavar="S",
+                   help="plant time step in seconds (default 0.005)")
+    p.add_argument("--contact", choices=["hydroelastic_with_fallback", "point"], default=None,
+                   help="contact model (default hydroelastic_with_fallback)")
+    p.add_argument("-o", "--output", metavar="OUT", help="write the report here instead of stdout")
+    p.set_defaults(run=run)
+
+
+def load_plan(path: str):
+    """A plan from JSON, or a manual compiled into one."""
+    from manualplan.io import read_text
+    from manualplan.plan.model import Plan
+
+    text = read_text(path)
+    if not text.strip():
+        raise ManualplanError(f"{path}: the file is empty")
+    looks_json = path.lower().endswith(".json") or text.lstrip().startswith("{")
+    if looks_json:
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as e:
+            raise ManualplanError(f"{path}:{e.lineno}:{e.colno}: not valid JSON: {e.msg}") from None
+        return Plan.from_json(data)
+    return compile_manual(path)
+
+
+def compile_manual(path: str):
+    try:
+        from manualplan.plan.pipeline import compile_file
+    except ImportError:
+        raise ManualplanError(
+            f"{path} is not a plan (JSON); compiling a manual needs the plan compiler "
+            "(manualplan.plan.pipeline), which is not available") from None
+    return compile_file(path).plan
+
+
+def station_config(args: argparse.Namespace, meshcat):
+    from manualplan.sim.scene import StationConfig
+
+    if args.time_step is not None and not 1e-4 <= args.time_step <= 0.05:
+        raise ManualplanError(f"--time-step {args.time_step}: give a step between 0.0001 and 0.05 s")
+    defaults = StationConfig()
+    return StationConfig(
+        time_step=args.time_step or defaults.time_step,
+        contact_model=args.contact or defaults.contact_model,
+        drake_models=Path(args.drake_models) if args.drake_models else None,
+        meshcat=meshcat)
+
+
+def run(args: argparse.Namespace) -> int:
+    plan = load_plan(args.plan)
+    from manualplan.sim.world import load_world
+
+    world = load_world(args.world)
+    if args.record:
+        record_to = Path(args.record)
+        if not record_to.parent.exists():
+            raise ManualplanError(f"--record {args.record}: no directory {record_to.parent}")
+    meshcat = start_meshcat() if (args.meshcat or args.record) else None
+    from manualplan.sim.executor import Executor
+
+    executor = Executor(world, station_config(args, meshcat))
+    if meshcat is not None and args.record:
+        executor.station.start_recording()
+    report = executor.run(plan)
+    if meshcat is not None and args.record:
+        executor.station.stop_recording()
+        Path(args.record).write_text(meshcat.StaticHtml(), encoding="utf-8")
+        print(f"replay written to {args.record}", file=sys.stderr)
+    text = report.to_json_text() + "\n" if args.format == "json" else report.to_table() + "\n"
+    if args.output:
+        Path(args.output).write_text(text, encoding="utf-8")
+    else:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    if args.meshcat:
+        keep_serving(meshcat)
+    return 0 if report.ok else 1
+
+
+def start_meshcat():
+    from pydrake.geometry import StartMeshcat
+
+    try:
+        meshcat = StartMeshcat()
+    except RuntimeError as e:
+        raise ManualplanError(f"could not start Meshcat: {e}") from None
+    print(f"Meshcat: {meshcat.web_url()}", file=sys.stderr, flush=True)
+    return meshcat
+
+
+def keep_serving(meshcat) -> None:
+    """Keep the Meshcat server up until Enter or Ctrl-C; don't block a non-interactive run."""
+    if not sys.stdin.isatty():
+        return
+    print(f"Meshcat still serving at {meshcat.web_url()}; press Enter to quit.",
+          file=sys.stderr, flush=True)
+    try:
+        sys.stdin.readline()
+    except KeyboardInterrupt:
+        pass

@@ -1,0 +1,142 @@
+"""P(word | tag) for the parser: observed counts, smoothed by unknown-word signatures.
+
+Scores follow the Berkeley parser's simple lexicon: P(t | w) is estimated from the word's
+counts, with a little mass from its signature class, P(t | sig), itself estimated from the
+rare words (seen once) of that shape; then P(w | t) = P(t | w) P(w) / P(t), where P(w) is
+the same for every tag of a token and so dropped (Viterbi argmax is unchanged).
+
+A capitalized sentence-initial word also counts as its lowercase form ("Place" -> "place"),
+which is what lets an imperative's first word be read as the verb it is elsewhere.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from manualplan.parse.pcfg.signatures import signature
+
+WORD_SMOOTHING = 0.1     # alpha (0.1 beat 0.5 by 0.3 WSJ F1): signature mass added to a seen word's tag counts
+SIGNATURE_SMOOTHING = 1.0  # beta: rare-word tag distribution added to a signature's counts
+RARE_COUNT = 1
+
+
+@dataclass(frozen=True)
+class Lexicon:
+    tags: tuple[str, ...]
+    words: dict[str, np.ndarray]        # word -> per-tag counts (float64, len(tags))
+    signatures: dict[str, np.ndarray]   # signature -> per-tag counts of rare words
+    tag_counts: np.ndarray
+    rare_tag_counts: np.ndarray
+
+    @classmethod
+    def train(cls, tagged_sentences: Iterable[Sequence[tuple[str, str]]],
+              tags: Sequence[str], weights: Iterable[float] | None = None) -> "Lexicon":
+        """From (word, tag) sentences; `tags` fixes the tag order (the grammar's symbols)."""
+        tag_id = {t: i for i, t in enumerate(tags)}
+        word_tag: Counter = Counter()
+        sig_tag: Counter = Counter()
+        word_total: Counter = Counter()
+        sentences = list(tagged_sentences)
+        weight_list = list(weights) if weights is not None else [1.0] * len(sentences)
+        for sentence, weight in zip(sentences, weight_list):
+            for position, (word, tag) in enumerate(sentence):
+                word_tag[word, tag] += weight
+                word_total[word] += weight
+                sig_tag[signature(word, position), tag, word] += weight
+        n = len(tags)
+        words: dict[str, np.ndarray] = {}
+        for (word, tag), count in sorted(word_tag.items()):
+            words.setdefault(word, np.zeros(n))[tag_id[tag]] += count
+        signatures: dict[str, np.ndarray] = {}
+        rare = np.zeros(n)
+        for (sig, tag, word), count in sorted(sig_tag.items()):
+            if word_total[word] <= RARE_COUNT:
+                signatures.setdefault(sig, np.zeros(n))[tag_id[tag]] += count
+                rare[tag_id[tag]] += count
+        tag_counts = np.zeros(n)
+        for (word, tag), count in word_tag.items():
+            tag_counts[tag_id[tag]] += count
+        return cls(tuple(tags), words, signatures, tag_counts, rare)
+
+    # -- scoring --------------------------------------------------------------
+    def counts_of(self, word: str, position: int) -> np.ndarray | None:
+        counts = self.words.get(word)
+        if position == 0 and word[:1].isupper():
+            lower = self.words.get(word.lower()) if word.lower() != word else None
+            if lower is not None:
+                counts = lower if counts is None else counts + lower
+        return counts
+
+    def tag_given_signature(self, word: str, position: int) -> np.ndarray:
+        sig_counts = self.signatures.get(signature(word, position))
+        rare = self.rare_tag_counts / max(self.rare_tag_counts.sum(), 1e-12)
+        if sig_counts is None:
+            return rare
+        return (sig_counts + SIGNATURE_SMOOTHING * rare) / (sig_counts.sum() + SIGNATURE_SMOOTHING)
+
+    def tag_given_word(self, word: str, position: int) -> np.ndarray:
+        """P(t | w) over all tags."""
+        p_sig = self.tag_given_signature(word, position)
+        if position == 0 and word[:1].isupper() and not word.isupper():
+            # A capital that only marks the sentence start: the word may be a name or any
+            # lowercase word ("Depress" the button), so both shape classes share the mass.
+            p_sig = 0.5 * p_sig + 0.5 * self.tag_given_signature(word.lower(), 1)
+        counts = self.counts_of(word, position)
+        if counts is None:
+            return p_sig
+        return (counts + WORD_SMOOTHING * p_sig) / (counts.sum() + WORD_SMOOTHING)
+
+    def log_emission(self, word: str, position: int) -> np.ndarray:
+        """log P(w | t) + const(w), -inf for impossible tags."""
+        p_tag = self.tag_counts / self.tag_counts.sum()
+        p = self.tag_given_word(word, position)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            out = np.where((p > 0) & (p_tag > 0), np.log(np.maximum(p, 1e-300)) - np.log(np.maximum(p_tag, 1e-300)), -np.inf)
+        return out
+
+    def known(self, word: str, position: int = 1) -> bool:
+        return self.counts_of(word, position) is not None
+
+    # -- storage --------------------------------------------------------------
+    def to_arrays(self, prefix: str) -> tuple[dict, dict]:
+        """(json-able metadata, numpy arrays) for the model file."""
+        word_list = sorted(self.words)
+        sig_list = sorted(self.signatures)
+        meta = {"tags": list(self.tags), "words": word_list, "signatures": sig_list}
+        arrays = {
+            f"{prefix}words": _sparse(self.words, word_list, len(self.tags)),
+            f"{prefix}signatures": _sparse(self.signatures, sig_list, len(self.tags)),
+            f"{prefix}tag_counts": self.tag_counts,
+            f"{prefix}rare_tag_counts": self.rare_tag_counts,
+        }
+        return meta, arrays
+
+    @classmethod
+    def from_arrays(cls, meta: dict, arrays, prefix: str) -> "Lexicon":
+        n = len(meta["tags"])
+        return cls(tuple(meta["tags"]),
+                   _dense(arrays[f"{prefix}words"], meta["words"], n),
+                   _dense(arrays[f"{prefix}signatures"], meta["signatures"], n),
+                   np.asarray(arrays[f"{prefix}tag_counts"], dtype=np.float64),
+                   np.asarray(arrays[f"{prefix}rare_tag_counts"], dtype=np.float64))
+
+
+def _sparse(rows: dict[str, np.ndarray], order: list[str], n: int) -> np.ndarray:
+    """Rows as an (entries, 3) float array: row index, column index, count."""
+    out = []
+    for r, key in enumerate(order):
+        nz = np.nonzero(rows[key])[0]
+        out.extend((r, c, rows[key][c]) for c in nz)
+    return np.asarray(out, dtype=np.float64).reshape(-1, 3)
+
+
+def _dense(entries: np.ndarray, order: list[str], n: int) -> dict[str, np.ndarray]:
+    matrix = np.zeros((len(order), n))
+    rows = entries[:, 0].astype(np.int64)
+    cols = entries[:, 1].astype(np.int64)
+    matrix[rows, cols] = entries[:, 2]
+    return {key: matrix[i] for i, key in enumerate(order)}

@@ -1,0 +1,97 @@
+"""The trained parser as one file: grammars, lexicons and tagger in a compressed .npz.
+
+Layout: numeric arrays under prefixed keys, and the string tables (symbols, words,
+signatures, training settings) as one UTF-8 JSON document stored as a uint8 array, so the
+file loads with `allow_pickle=False`.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from manualplan.errors import ManualplanError
+from manualplan.parse.pcfg.grammar import Grammar
+from manualplan.parse.pcfg.lexicon import Lexicon
+from manualplan.parse.pcfg.tagger import Tagger
+
+FORMAT = "manualplan.pcfg/1"
+DEFAULT_MODEL_PATH = Path(__file__).resolve().parent / "model" / "pcfg-en-instructions.npz"
+
+
+@dataclass(frozen=True)
+class ParserModel:
+    annotated: Grammar
+    annotated_lexicon: Lexicon
+    plain: Grammar
+    plain_lexicon: Lexicon
+    tagger: Tagger
+    settings: dict
+
+    def save(self, path: Path) -> None:
+        meta: dict = {"format": FORMAT, "settings": self.settings}
+        arrays: dict[str, np.ndarray] = {}
+        for name, grammar in (("annotated", self.annotated), ("plain", self.plain)):
+            meta[f"{name}_grammar"] = {"symbols": list(grammar.symbols), "tags": list(grammar.tags)}
+            for field in ("binary", "binary_score", "unary", "unary_score", "closure", "closure_score"):
+                arrays[f"{name}.{field}"] = getattr(grammar, field)
+        for name, lexicon in (("annotated", self.annotated_lexicon), ("plain", self.plain_lexicon)):
+            lex_meta, lex_arrays = lexicon.to_arrays(f"{name}.lex.")
+            meta[f"{name}_lexicon"] = lex_meta
+            arrays.update(lex_arrays)
+        arrays["tagger.start"] = self.tagger.start
+        arrays["tagger.transition"] = self.tagger.transition
+        arrays["meta"] = np.frombuffer(json.dumps(meta, sort_keys=True).encode("utf-8"), dtype=np.uint8)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        buffer = io.BytesIO()
+        np.savez_compressed(buffer, **dict(sorted(arrays.items())))
+        path.write_bytes(_deterministic_zip(buffer.getvalue()))
+
+    @classmethod
+    def load(cls, path: Path) -> "ParserModel":
+        if not path.is_file():
+            raise ManualplanError(f"{path}: parser model not found; rebuild it with "
+                                  "`manualplan train-parser`")
+        try:
+            with np.load(path, allow_pickle=False) as data:
+                arrays = {k: data[k] for k in data.files}
+            meta = json.loads(arrays["meta"].tobytes().decode("utf-8"))
+            if meta.get("format") != FORMAT:
+                raise ValueError(f"format {meta.get('format')!r}, expected {FORMAT!r}")
+            grammars = {}
+            for name in ("annotated", "plain"):
+                g = meta[f"{name}_grammar"]
+                grammars[name] = Grammar(tuple(g["symbols"]), tuple(g["tags"]),
+                                         *(arrays[f"{name}.{f}"] for f in
+                                           ("binary", "binary_score", "unary", "unary_score",
+                                            "closure", "closure_score")))
+            lexicons = {name: Lexicon.from_arrays(meta[f"{name}_lexicon"], arrays, f"{name}.lex.")
+                        for name in ("annotated", "plain")}
+        except (OSError, ValueError, KeyError, zipfile.BadZipFile, UnicodeDecodeError) as e:
+            raise ManualplanError(f"{path}: corrupt parser model ({e}); rebuild it with "
+                                  "`manualplan train-parser`") from None
+        tagger = Tagger(lexicons["plain"], arrays["tagger.start"], arrays["tagger.transition"])
+        return cls(grammars["annotated"], lexicons["annotated"], grammars["plain"],
+                   lexicons["plain"], tagger, meta["settings"])
+
+
+def file_digest(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _deterministic_zip(data: bytes) -> bytes:
+    """The same archive with fixed timestamps, so retraining gives a byte-identical file."""
+    source = zipfile.ZipFile(io.BytesIO(data))
+    out = io.BytesIO()
+    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as target:
+        for info in sorted(source.infolist(), key=lambda i: i.filename):
+            fixed = zipfile.ZipInfo(info.filename, date_time=(1980, 1, 1, 0, 0, 0))
+            fixed.compress_type = zipfile.ZIP_DEFLATED
+            target.writestr(fixed, source.read(info.filename))
+    return out.getvalue()

@@ -1,0 +1,125 @@
+"""`PcfgParser`: tokens in, a `(ROOT ...)` Penn-Treebank tree out.
+
+Order of attempts: the annotated grammar (exact Viterbi CKY); if it finds no parse, the
+plain grammar; if that fails too, or the sentence is longer than MAX_CKY_TOKENS, a flat
+`(ROOT (FRAG (TAG w) ...))` tagged by the HMM tagger. Every fallback says so in `warnings`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from manualplan.errors import ManualplanError
+from manualplan.parse.backend import ParseOutcome
+from manualplan.parse.pcfg.annotate import deannotate
+from manualplan.parse.pcfg.binarize import unbinarize
+from manualplan.parse.pcfg.cky import CompiledGrammar, viterbi
+from manualplan.parse.pcfg.grammar import Grammar
+from manualplan.parse.pcfg.lexicon import Lexicon
+from manualplan.parse.pcfg.model import DEFAULT_MODEL_PATH, ParserModel, file_digest
+from manualplan.trees import Nested, Tree
+
+# CKY is cubic: at 70 tokens one parse already takes seconds; longer input is not a
+# sentence a manual means, so it gets the flat tagged tree at once.
+MAX_CKY_TOKENS = 70
+
+
+@dataclass(frozen=True)
+class _Stage:
+    grammar: Grammar
+    compiled: CompiledGrammar
+    lexicon: Lexicon
+    tag_symbols: np.ndarray   # symbol id of each lexicon tag
+
+    @classmethod
+    def of(cls, grammar: Grammar, lexicon: Lexicon) -> "_Stage":
+        ids = grammar.symbol_id()
+        return cls(grammar, CompiledGrammar.of(grammar), lexicon,
+                   np.array([ids[t] for t in lexicon.tags], dtype=np.int64))
+
+    def lexical_scores(self, tokens: Sequence[str]) -> np.ndarray:
+        lex = np.full((len(tokens), len(self.grammar.symbols)), -np.inf)
+        for i, word in enumerate(tokens):
+            lex[i, self.tag_symbols] = self.lexicon.log_emission(word, i)
+        return lex
+
+    def parse(self, tokens: Sequence[str]) -> Nested | None:
+        score, best = viterbi(self.compiled, self.lexical_scores(tokens))
+        if best is None:
+            return None
+        symbols = self.grammar.symbols
+
+        def build(node) -> Nested:
+            sym, kids = node
+            return (symbols[sym], [tokens[k] if isinstance(k, int) else build(k) for k in kids])
+
+        return deannotate(unbinarize(build(best)))
+
+
+class PcfgParser:
+    name = "pcfg"
+    max_tokens = MAX_CKY_TOKENS
+
+    def __init__(self, model: ParserModel, version: str):
+        self.model = version
+        self.settings = model.settings
+        self._annotated = _Stage.of(model.annotated, model.annotated_lexicon)
+        self._plain = _Stage.of(model.plain, model.plain_lexicon)
+        self._tagger = model.tagger
+
+    @classmethod
+    def load(cls, path: str | Path) -> "PcfgParser":
+        path = Path(path)
+        model = ParserModel.load(path)
+        return cls(model, f"{path.stem}@{file_digest(path)[:12]}")
+
+    @classmethod
+    def load_default(cls, model_path: str | Path | None = None) -> "PcfgParser":
+        """The shipped model (loaded once per process), or the model at `model_path`."""
+        global _default
+        if model_path is not None:
+            return cls.load(model_path)
+        if _default is None:
+            _default = cls.load(DEFAULT_MODEL_PATH)
+        return _default
+
+    def tag(self, tokens: Sequence[str]) -> list[str]:
+        return self._tagger.tag(list(tokens))
+
+    def parse(self, tokens: Sequence[str]) -> ParseOutcome:
+        tokens = list(tokens)
+        if not tokens:
+            raise ManualplanError("cannot parse an empty sentence (no tokens)")
+        bad = [t for t in tokens if not isinstance(t, str) or not t or any(c.isspace() for c in t)]
+        if bad:
+            raise ManualplanError(f"cannot parse tokens {bad!r}: a token must be a non-empty "
+                                  "string without whitespace")
+        if len(tokens) > MAX_CKY_TOKENS:
+            return self._flat(tokens, f"sentence has {len(tokens)} tokens (more than "
+                              f"{MAX_CKY_TOKENS}): not parsed, returned a flat tagged tree")
+        tree = self._annotated.parse(tokens)
+        if tree is not None:
+            return ParseOutcome(_rooted(tree))
+        tree = self._plain.parse(tokens)
+        if tree is not None:
+            return ParseOutcome(_rooted(tree), ("the annotated grammar found no parse; "
+                                                "used the plain grammar",), True)
+        return self._flat(tokens, "no grammar found a parse; returned a flat tagged tree")
+
+    def _flat(self, tokens: list[str], warning: str) -> ParseOutcome:
+        tags = self.tag(tokens)
+        tree = ("ROOT", [("FRAG", [(t, [w]) for w, t in zip(tokens, tags)])])
+        return ParseOutcome(Tree(tree), (warning,), True)
+
+
+_default: PcfgParser | None = None
+
+
+def _rooted(tree: Nested) -> Tree:
+    if tree[0] != "ROOT":
+        tree = ("ROOT", [tree])
+    return Tree(tree)

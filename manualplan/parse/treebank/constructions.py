@@ -1,0 +1,241 @@
+"""Detectors for the constructions the treebank must cover, used by its tests and README counts.
+
+Each detector is a pure predicate over one tree. `python -m manualplan.parse.treebank.constructions`
+prints how many train and test trees show each construction.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from manualplan.trees import Tree
+
+PURPOSE_HEADS = {"to"}
+CONDITION_WORDS = {"if", "when", "once", "after", "before", "while", "unless", "as", "whenever"}
+TIME_CLAUSE_WORDS = {"until", "when", "while", "before", "after", "once", "as", "unless", "till"}
+REPETITION_WORDS = {"once", "twice", "times", "again", "repeatedly"}
+DESTINATION_PREPOSITIONS = {"into", "onto", "on", "in", "beneath", "under", "underneath", "over",
+                            "to", "inside", "behind", "below", "above", "through", "against",
+                            "between", "across", "toward", "towards", "off", "from", "out"}
+PASSIVE_AUX = {"be", "is", "are", "was", "were", "been", "being", "'s", "'re", "get", "gets"}
+
+
+def _kids(tree: Tree, n: int) -> list[int]:
+    return list(tree.children[n])
+
+
+def _labels(tree: Tree, nodes: list[int]) -> list[str]:
+    return [tree.labels[k] for k in nodes]
+
+
+def _first_word(tree: Tree, n: int) -> str:
+    return tree.labels[tree.leaf_nodes[tree.leaf_lo[n]]].lower()
+
+
+def _phrases(tree: Tree, label: str) -> list[int]:
+    return [n for n in tree.nodes_labelled(label) if not tree.is_leaf(n)]
+
+
+def _root_clause(tree: Tree) -> int:
+    kids = _kids(tree, 0)
+    return kids[0] if tree.labels[0] == "ROOT" and len(kids) == 1 else 0
+
+
+def imperative(tree: Tree) -> bool:
+    s = _root_clause(tree)
+    labels = _labels(tree, _kids(tree, s))
+    return tree.labels[s] == "S" and "VP" in labels and "NP" not in labels
+
+
+def coordinated_verbs(tree: Tree) -> bool:
+    """A VP whose head is two or more coordinated verbs sharing one object: (VP (VB a) (CC or) (VB b) NP)."""
+    for vp in _phrases(tree, "VP"):
+        labels = _labels(tree, _kids(tree, vp))
+        for i in range(len(labels) - 2):
+            if labels[i].startswith("VB") and labels[i + 1] == "CC" and labels[i + 2].startswith("VB"):
+                return True
+    return False
+
+
+def coordinated_vps(tree: Tree) -> bool:
+    for vp in _phrases(tree, "VP"):
+        labels = _labels(tree, _kids(tree, vp))
+        if labels.count("VP") >= 2 and "CC" in labels:
+            return True
+    return False
+
+
+def comma_coordinated_vps(tree: Tree) -> bool:
+    for vp in _phrases(tree, "VP"):
+        labels = _labels(tree, _kids(tree, vp))
+        if labels.count("VP") >= 3 and "," in labels:
+            return True
+    return False
+
+
+def _is_infinitive_clause(tree: Tree, s: int) -> bool:
+    kids = _kids(tree, s)
+    if not kids or tree.labels[kids[0]] != "VP":
+        return False
+    vp_kids = _kids(tree, kids[0])
+    return bool(vp_kids) and tree.labels[vp_kids[0]] == "TO"
+
+
+def purpose_clause(tree: Tree) -> bool:
+    """An infinitival S (to + VP) inside a VP, or 'in order to', or 'so that'."""
+    for s in _phrases(tree, "S"):
+        if _is_infinitive_clause(tree, s) and tree.labels[tree.parent[s]] in {"VP", "SBAR", "S", "PP"}:
+            return True
+    return False
+
+
+def negative_imperative(tree: Tree) -> bool:
+    words = [w.lower() for w in tree.words()]
+    return (words[:2] in (["do", "not"], ["do", "n't"]) or words[:1] == ["never"]
+            or any(a in {"do", "never"} and b in {"not", "n't"} for a, b in zip(words, words[1:])))
+
+
+def condition_clause(tree: Tree) -> bool:
+    """A fronted SBAR condition: (S (SBAR (IN If) (S ...)) (, ,) (VP ...))."""
+    s = _root_clause(tree)
+    for k in _kids(tree, s):
+        if tree.labels[k] == "SBAR" and _first_word(tree, k) in CONDITION_WORDS:
+            return True
+        if tree.labels[k] in {"VP", "NP", "."}:
+            break
+    return False
+
+
+def time_clause_in_vp(tree: Tree) -> bool:
+    """until / when / while ... attached inside a VP."""
+    for sbar in _phrases(tree, "SBAR"):
+        if tree.labels[tree.parent[sbar]] == "VP" and _first_word(tree, sbar) in TIME_CLAUSE_WORDS:
+            return True
+    return False
+
+
+def particle(tree: Tree) -> bool:
+    return bool(_phrases(tree, "PRT"))
+
+
+def quoted_name(tree: Tree) -> bool:
+    return "``" in tree.words()
+
+
+def _noun_run(tree: Tree, np: int) -> int:
+    best = run = 0
+    for k in _kids(tree, np):
+        if tree.labels[k] in {"NN", "NNS", "NNP", "NNPS"}:
+            run += 1
+            best = max(best, run)
+        else:
+            run = 0
+    return best
+
+
+def compound_noun(tree: Tree) -> bool:
+    return any(_noun_run(tree, np) >= 2 for np in _phrases(tree, "NP"))
+
+
+def three_noun_compound(tree: Tree) -> bool:
+    return any(_noun_run(tree, np) >= 3 for np in _phrases(tree, "NP"))
+
+
+def coordinated_objects(tree: Tree) -> bool:
+    for np in _phrases(tree, "NP"):
+        labels = _labels(tree, _kids(tree, np))
+        if labels.count("NP") >= 2 and "CC" in labels:
+            return True
+    return False
+
+
+def pp_destination(tree: Tree) -> bool:
+    for pp in _phrases(tree, "PP"):
+        if tree.labels[tree.parent[pp]] == "VP" and _first_word(tree, pp) in DESTINATION_PREPOSITIONS:
+            return True
+    return False
+
+
+def repetition(tree: Tree) -> bool:
+    words = [w.lower() for w in tree.words()]
+    return any(w in REPETITION_WORDS for w in words)
+
+
+def adverb(tree: Tree) -> bool:
+    return any(tree.labels[tree.parent[a]] in {"VP", "S"} for a in _phrases(tree, "ADVP"))
+
+
+def clause_with_subject(tree: Tree) -> bool:
+    for s in _phrases(tree, "S"):
+        labels = _labels(tree, _kids(tree, s))
+        if "NP" in labels and "VP" in labels and labels.index("NP") < labels.index("VP"):
+            return True
+    return False
+
+
+def passive(tree: Tree) -> bool:
+    for vp in _phrases(tree, "VP"):
+        kids = _kids(tree, vp)
+        if not kids or tree.labels[kids[0]] not in {"VB", "VBZ", "VBP", "VBD", "VBN", "VBG"}:
+            continue
+        if _first_word(tree, kids[0]) not in PASSIVE_AUX:
+            continue
+        for k in kids[1:]:
+            if tree.labels[k] == "VP" and tree.labels[_kids(tree, k)[0]] == "VBN":
+                return True
+    return False
+
+
+def fragment(tree: Tree) -> bool:
+    return tree.labels[_root_clause(tree)] in {"FRAG", "NP", "ADJP", "PP", "ADVP"}
+
+
+def number(tree: Tree) -> bool:
+    return any(tree.labels[p] == "CD" for p in tree.preterminals())
+
+
+def parenthetical(tree: Tree) -> bool:
+    return "-LRB-" in tree.words()
+
+
+CONSTRUCTIONS: dict[str, Callable[[Tree], bool]] = {
+    "imperative": imperative,
+    "coordinated verbs (shared object)": coordinated_verbs,
+    "coordinated VPs": coordinated_vps,
+    "comma-coordinated VPs (3+)": comma_coordinated_vps,
+    "purpose clause (to + VP)": purpose_clause,
+    "Do not / Don't / Never": negative_imperative,
+    "fronted condition (If/When/Once ...,)": condition_clause,
+    "until/when/while clause in VP": time_clause_in_vp,
+    "particle (PRT)": particle,
+    "quoted key name": quoted_name,
+    "two-noun compound": compound_noun,
+    "three-noun compound": three_noun_compound,
+    "coordinated objects": coordinated_objects,
+    "PP destination in VP": pp_destination,
+    "repetition (once/twice/times)": repetition,
+    "adverb (ADVP)": adverb,
+    "clause with its own subject": clause_with_subject,
+    "passive": passive,
+    "fragment": fragment,
+    "number (CD)": number,
+    "parentheses": parenthetical,
+}
+
+
+def counts(trees: list[Tree]) -> dict[str, int]:
+    return {name: sum(1 for t in trees if detect(t)) for name, detect in CONSTRUCTIONS.items()}
+
+
+def main() -> int:
+    from manualplan.parse.treebank import load_test, load_train
+    train, test = load_train(), load_test()
+    train_counts, test_counts = counts(train), counts(test)
+    print(f"| construction | train | test |\n|---|---|---|\n| all trees | {len(train)} | {len(test)} |")
+    for name in CONSTRUCTIONS:
+        print(f"| {name} | {train_counts[name]} | {test_counts[name]} |")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,424 @@
+"""Compiling rule specs into a RuleSet, and running it on a tree.
+
+Stages run in order. Surgery stages rewrite the tree rule by rule; emit stages then
+match the tree that all surgery left (`RuleResult.pruned`) and turn matches into
+records. In an emit stage, a rule's `claims` make it win over later rules: once a
+rule has emitted for a node it claims, later rules of the stage skip matches that
+would claim the same node.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from manualplan.errors import ManualplanError, SourceError
+from manualplan.rules.records import (Firing, NodeSpan, Record, RuleResult, Skip, format_record,
+                                      leaf_positions, node_span)
+from manualplan.rules.rulefile import (ExampleSpec, RuleFiles, RuleSpec, TextValue, Where,
+                                       raise_all, read_rule_files)
+from manualplan.trees.tree import Tree
+
+
+@dataclass(frozen=True)
+class Example:
+    """An example with its trees read: `expected` is None when surgery should prune it all."""
+
+    spec: ExampleSpec
+    number: int                   # 1-based, within its rule
+    tree: Tree
+    expected: Tree | None
+
+
+@dataclass(frozen=True)
+class Rule:
+    spec: RuleSpec
+    order: int                    # position in the whole rule set, the tie-break for records
+    pattern: Any                  # manualplan.rules.matcher.Pattern
+    surgery: Any | None           # manualplan.rules.surgeon.Surgery, for surgery rules
+    examples: tuple[Example, ...]
+
+    @property
+    def id(self) -> str:
+        return self.spec.id
+
+    @property
+    def name(self) -> str:
+        return self.spec.name
+
+
+@dataclass(frozen=True)
+class Stage:
+    name: str
+    kind: str                     # "surgery" or "emit"
+    rules: tuple[Rule, ...]
+
+
+@dataclass(frozen=True)
+class ExampleOutcome:
+    rule: Rule
+    example: Example
+    passed: bool
+    diff: str                     # unified diff, expected vs got ('' when it passed)
+
+    @property
+    def where(self) -> Where:
+        return self.example.spec.where
+
+
+class RuleSet:
+    """Compiled stages of rules; `run(tree)` gives a RuleResult."""
+
+    def __init__(self, stages: tuple[Stage, ...], texts: dict[str, str]):
+        self.stages = stages
+        self.texts = texts
+
+    @property
+    def rules(self) -> tuple[Rule, ...]:
+        return tuple(r for s in self.stages for r in s.rules)
+
+    def __repr__(self) -> str:
+        return f"<RuleSet {len(self.rules)} rules in {len(self.stages)} stages>"
+
+    # -- running ------------------------------------------------------------------------
+    def run(self, tree: Tree) -> RuleResult:
+        fired: list[Firing] = []
+        current: Tree | None = tree
+        for stage in self.stages:
+            if stage.kind != "surgery":
+                continue
+            for rule in stage.rules:
+                if current is None:
+                    break
+                current = _apply_surgery(stage.name, rule, tree, current, fired)
+        keyed: list[tuple[tuple[int, int, int, int], Record]] = []
+        skipped: list[Skip] = []
+        if current is not None:
+            positions = leaf_positions(tree, current)
+            spans: dict[int, NodeSpan] = {}
+            for stage in self.stages:
+                if stage.kind == "emit":
+                    _run_emit_stage(stage, current, positions, spans, keyed, fired, skipped,
+                                    self.texts)
+        keyed.sort(key=lambda kr: kr[0])
+        return RuleResult(tree, current, tuple(r for _, r in keyed), tuple(fired),
+                          tuple(skipped))
+
+    # -- examples -----------------------------------------------------------------------
+    def examples(self) -> Iterator[tuple[Rule, Example]]:
+        for rule in self.rules:
+            for example in rule.examples:
+                yield rule, example
+
+    def check_example(self, rule: Rule, example: Example) -> ExampleOutcome:
+        """Run one rule alone on its example's tree and compare with what the example expects."""
+        try:
+            want, got = self._example_texts(rule, example)
+        except ManualplanError as e:    # e.g. a surgery that would loop forever
+            return ExampleOutcome(rule, example, False, str(e))
+        if want == got:
+            return ExampleOutcome(rule, example, True, "")
+        diff = "\n".join(difflib.unified_diff(want.splitlines(), got.splitlines(),
+                                              "expected", "got", lineterm=""))
+        return ExampleOutcome(rule, example, False, diff)
+
+    def _example_texts(self, rule: Rule, example: Example) -> tuple[str, str]:
+        if rule.surgery is not None:
+            got_tree = rule.surgery.apply(example.tree).tree
+            want = "nothing" if example.expected is None else example.expected.pretty()
+            got = "nothing" if got_tree is None else got_tree.pretty()
+        else:
+            positions = tuple(range(len(example.tree.leaf_nodes)))
+            keyed: list[tuple[tuple[int, int, int, int], Record]] = []
+            stage = Stage(rule.spec.stage, "emit", (rule,))
+            _run_emit_stage(stage, example.tree, positions, {}, keyed, [], [], self.texts)
+            keyed.sort(key=lambda kr: kr[0])
+            want = "\n".join(_expected_lines(rule.spec, example.spec))
+            got = "\n".join(_actual_line(rule.spec, example.spec, r) for _, r in keyed)
+        return want, got
+
+    def check_examples(self) -> list[ExampleOutcome]:
+        return [self.check_example(rule, example) for rule, example in self.examples()]
+
+
+# -- surgery ------------------------------------------------------------------------------
+
+def _apply_surgery(stage: str, rule: Rule, original: Tree, current: Tree,
+                   fired: list[Firing]) -> Tree | None:
+    def on_apply(before: Tree, match, after: Tree | None) -> None:
+        span = node_span(before, match.node, leaf_positions(original, before))
+        if after is None:
+            fired.append(Firing(stage, rule.id, span, before.to_ptb(match.node), None))
+            return
+        region = _changed_region(before, after, match.node)
+        fired.append(Firing(stage, rule.id, span, before.to_ptb(region), after.to_ptb(region)))
+
+    return rule.surgery.apply(current, on_apply).tree
+
+
+def _changed_region(before: Tree, after: Tree, node: int) -> int:
+    """The smallest subtree at or above `node` outside which `after` equals `before`.
+
+    Trees are equal outside subtree `r` when the preorder (label, depth) sequences before
+    `r`'s subtree and after it agree; then `before.to_ptb(r)` -> `after.to_ptb(r)` shows
+    the whole change of one application.
+    """
+    def outside(t: Tree, r: int):
+        return (t.labels[:r + 1], t.depth[:r + 1], t.labels[t.end[r]:], t.depth[t.end[r]:])
+
+    r = node
+    while r > 0:
+        if r < len(after) and outside(before, r) == outside(after, r):
+            return r
+        r = before.parent[r]
+    return 0
+
+
+# -- emit ---------------------------------------------------------------------------------
+
+def _run_emit_stage(stage: Stage, tree: Tree, positions: tuple[int, ...],
+                    spans: dict[int, NodeSpan],
+                    keyed: list[tuple[tuple[int, int, int, int], Record]],
+                    fired: list[Firing], skipped: list[Skip], texts: dict[str, str]) -> None:
+    def span_of(node: int) -> NodeSpan:
+        span = spans.get(node)
+        if span is None:
+            span = spans[node] = node_span(tree, node, positions)
+        return span
+
+    claimed: dict[int, str] = {}
+    for rule in stage.rules:
+        claim_names = [name for name, _ in rule.spec.claims]
+        claims_now: dict[int, str] = {}
+        seen: set[tuple] = set()
+        for sequence, match in enumerate(rule.pattern.matches(tree)):
+            names = match.names
+            claim_nodes = [names[n] for n in claim_names if n in names]
+            blocked = next((n for n in claim_nodes if n in claimed), None)
+            if blocked is not None:
+                skipped.append(Skip(stage.name, rule.id, span_of(match.node),
+                                    f"{tree.labels[blocked]} node {blocked} is claimed by "
+                                    f"{claimed[blocked]}"))
+                continue
+            for emit_index, emit in enumerate(rule.spec.emits):
+                bound = tuple(names.get(f.node) if f.node else None for f in emit.fields)
+                key = (emit_index, match.node, bound)
+                if key in seen:
+                    continue        # the same nodes reached by another way through the pattern
+                seen.add(key)
+                fields: dict[str, NodeSpan | str | None] = {}
+                for f, node in zip(emit.fields, bound):
+                    if f.literal is not None:
+                        fields[f.name] = f.literal
+                    elif node is not None:
+                        fields[f.name] = span_of(node)
+                    elif f.optional:
+                        fields[f.name] = None
+                    else:
+                        raise SourceError(
+                            f"rule {rule.name}: node {f.node!r} is not bound in this match "
+                            f"(on {tree.to_ptb(match.node)}): it sits in an optional part of "
+                            "the pattern", source=f.where.source,
+                            text=texts.get(f.where.source, ""), line=f.where.line,
+                            column=f.where.column,
+                            expected=f"`{f.name}={f.node}?` to allow an unbound node")
+                anchor = span_of(match.node)
+                record = Record(emit.type, rule.id, stage.name, anchor, fields)
+                keyed.append(((anchor.first_leaf, rule.order, sequence, emit_index), record))
+                fired.append(Firing(stage.name, rule.id, anchor, anchor.ptb, record.describe(),
+                                    record))
+            for n in claim_nodes:
+                claims_now.setdefault(n, rule.id)
+        for n, by in claims_now.items():
+            claimed.setdefault(n, by)
+
+
+def _expected_lines(spec: RuleSpec, example: ExampleSpec) -> list[str]:
+    order = _field_order(spec)
+    lines = []
+    for want in example.emits or ():
+        fields = dict(want.fields)
+        ordered = {k: fields[k] for k in sorted(fields, key=lambda k: order.get(k, len(order)))}
+        lines.append(format_record(want.type, ordered))
+    return lines
+
+
+def _actual_line(spec: RuleSpec, example: ExampleSpec, record: Record) -> str:
+    """A record as the example would write it: bound nodes always, the rest only if listed.
+
+    So an example need not spell out literals or `none`s, yet a node the rule should
+    not have found shows up as a difference.
+    """
+    listed = {name for want in example.emits or () if want.type == record.type
+              for name, _ in want.fields}
+    shown = {k: record.words(k) for k, v in record.fields.items()
+             if isinstance(v, NodeSpan) or k in listed}
+    return format_record(record.type, shown)
+
+
+def _field_order(spec: RuleSpec) -> dict[str, int]:
+    order: dict[str, int] = {}
+    for emit in spec.emits:
+        for f in emit.fields:
+            order.setdefault(f.name, len(order))
+    return order
+
+
+# -- compiling ----------------------------------------------------------------------------
+
+def _relocated(e: SourceError, texts: dict[str, str]) -> SourceError:
+    """The same error, showing the rule file's line (not just the snippet) under it."""
+    text = texts.get(e.source)
+    if text is None:
+        return e
+    return SourceError(e.message, source=e.source, text=text, line=e.line, column=e.column,
+                       expected=e.expected)
+
+
+def surely_bound(ast) -> frozenset[str]:
+    """Names every match of the pattern binds: not only under `?`, `!` or one side of `|`."""
+    from manualplan.rules import pattern_ast as pa
+
+    def node(n) -> frozenset[str]:
+        d = n.description
+        own = frozenset([d.name]) if d.name else frozenset()
+        return own | (condition(n.condition) if n.condition is not None else frozenset())
+
+    def condition(c) -> frozenset[str]:
+        if isinstance(c, pa.RelatedTo):
+            return node(c.target)
+        if isinstance(c, pa.ChildSequence):
+            return frozenset().union(*(node(k) for k in c.children))
+        if isinstance(c, pa.And):
+            return frozenset().union(*(condition(p) for p in c.parts))
+        if isinstance(c, pa.Or):
+            return frozenset.intersection(*(condition(p) for p in c.parts))
+        return frozenset()      # Not, Optional: a match may leave their names unbound
+
+    return frozenset.intersection(*(node(a) for a in ast.alternatives))
+
+
+def _read_tree_at(value: TextValue) -> Tree:
+    from manualplan.trees.ptb import read_tree
+    w = value.where
+    # Padding puts the tree's text at its place in the file: errors get file positions.
+    return read_tree("\n" * (w.line - 1) + " " * (w.column - 1) + value.text, w.source)
+
+
+def _compile_rule(spec: RuleSpec, order: int, texts: dict[str, str],
+                  errors: list[SourceError]) -> Rule | None:
+    from manualplan.rules.matcher import compile_pattern
+
+    def error(message: str, where: Where, expected: str | None = None) -> None:
+        errors.append(SourceError(message, source=where.source, text=texts.get(where.source, ""),
+                                  line=where.line, column=where.column, expected=expected))
+
+    m = spec.match.where
+    try:
+        pattern = compile_pattern(spec.match.text, source=m.source, origin=(m.line, m.column))
+    except SourceError as e:
+        errors.append(_relocated(e, texts))
+        pattern = None
+    ok = pattern is not None
+    if pattern is not None:
+        known = set(pattern.names)
+        listing = ", ".join(sorted(known)) or "none: name a node with =name in the pattern"
+        always = surely_bound(pattern.ast)
+        for emit in spec.emits:
+            for f in emit.fields:
+                if f.node is not None and f.node not in known:
+                    ok = False
+                    error(f"unknown node name {f.node!r}: the pattern does not name it",
+                          f.where, f"a name the pattern binds ({listing})")
+                elif f.node is not None and not f.optional and f.node not in always:
+                    ok = False
+                    error(f"node {f.node!r} may be unbound: the pattern names it only under "
+                          "`?`, `!` or one side of `|`", f.where,
+                          f"`{f.name}={f.node}?` (None when unbound)")
+        for name, where in spec.claims:
+            if name not in known:
+                ok = False
+                error(f"'claims {name}': the pattern names no node {name!r}", where,
+                      f"a name the pattern binds ({listing})")
+    surgery = None
+    if spec.operations and pattern is not None:
+        from manualplan.rules.surgeon import compile_surgery, parse_operations
+        ops: list = []
+        for value in spec.operations:
+            d = value.where
+            try:
+                ops.extend(parse_operations(value.text, source=d.source,
+                                            origin=(d.line, d.column)))
+            except SourceError as e:
+                errors.append(_relocated(e, texts))
+                ok = False
+        if ok:
+            try:
+                surgery = compile_surgery(pattern, tuple(ops), name=spec.id)
+            except SourceError as e:
+                errors.append(_relocated(e, texts))
+                ok = False
+    examples: list[Example] = []
+    emitted_fields = {(e.type, f.name) for e in spec.emits for f in e.fields}
+    for number, ex in enumerate(spec.examples, 1):
+        try:
+            tree = _read_tree_at(ex.tree)
+            expected = (None if ex.gives is None or ex.gives_nothing
+                        else _read_tree_at(ex.gives))
+        except SourceError as e:
+            errors.append(_relocated(e, texts))
+            ok = False
+            continue
+        for want in ex.emits or ():
+            types = {t for t, _ in emitted_fields}
+            if want.type not in types:
+                ok = False
+                error(f"this rule emits no {want.type!r} records", want.where,
+                      "one of: " + ", ".join(sorted(types)))
+                continue
+            for name, _ in want.fields:
+                if (want.type, name) not in emitted_fields:
+                    ok = False
+                    error(f"{want.type} records from this rule have no field {name!r}",
+                          want.where, "one of: " + ", ".join(
+                              sorted(n for t, n in emitted_fields if t == want.type)))
+        examples.append(Example(ex, number, tree, expected))
+    if not ok or pattern is None:
+        return None
+    return Rule(spec, order, pattern, surgery, tuple(examples))
+
+
+def compile_rule_files(files: RuleFiles) -> tuple[RuleSet, list[SourceError]]:
+    errors: list[SourceError] = []
+    stages: list[Stage] = []
+    order = 0
+    for stage in files.stages:
+        rules: list[Rule] = []
+        for spec in stage.rules:
+            rule = _compile_rule(spec, order, files.texts, errors)
+            order += 1
+            if rule is not None:
+                rules.append(rule)
+        stages.append(Stage(stage.name, stage.kind, tuple(rules)))
+    return RuleSet(tuple(stages), files.texts), errors
+
+
+def check_rules(paths: str | Path | Iterable[str | Path]) -> tuple[RuleSet, list[SourceError]]:
+    """The rule set (only its good rules) and every problem found in the files."""
+    files, errors = read_rule_files(paths)
+    ruleset, compile_errors = compile_rule_files(files)
+    return ruleset, errors + compile_errors
+
+
+def load_rules(paths: str | Path | Iterable[str | Path]) -> RuleSet:
+    """Load rule files (or a directory of them); a SourceError lists every problem."""
+    ruleset, errors = check_rules(paths)
+    raise_all(errors)
+    return ruleset
+
+
+__all__ = ["Example", "ExampleOutcome", "Rule", "RuleSet", "Stage", "check_rules",
+           "compile_rule_files", "load_rules", "surely_bound"]

@@ -1,0 +1,538 @@
+"""The Tregex matcher: a pattern AST compiled once into closures, run over many trees.
+
+Semantics follow Stanford's Tregex: the pattern is tried at every node in preorder, and a
+match is reported once per way the pattern can be satisfied there (each relation target
+that fits is a separate way; `!` and a failed `?` count once), so `foo << __ << baz` on
+`(foo (bar 1) (baz 2))` gives four matches.
+
+Compilation splits every sub-pattern into *pure* parts (they neither bind nor read names
+or variables) and the rest. Pure parts are answered by counting and short-circuit
+existence tests, never by enumerating their ways; only parts that bind names run as
+generators over a shared binding table, undone on backtracking.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+
+from manualplan.rules import _tregex_relations as rel
+from manualplan.rules.pattern_ast import (And, ChainLabel, ChildSequence, Condition, Description,
+                                          Label, NodePattern, Not, Optional, Or, PatternAST,
+                                          PatternSyntaxError, RelatedTo, iter_descriptions,
+                                          parse_pattern)
+from manualplan.trees.labels import basic_category
+from manualplan.trees.tree import Tree
+
+__all__ = ["Match", "Pattern", "compile_pattern", "compile_ast"]
+
+
+@dataclass(frozen=True)
+class Match:
+    """One way a pattern matched: the node it matched at, its named nodes and variables."""
+
+    node: int
+    names: dict[str, int] = field(default_factory=dict)
+    variables: dict[str, str] = field(default_factory=dict)
+
+
+Names = dict[str, int]
+Vars = dict[str, str]
+Gen = Callable[[Tree, int, Names, Vars], Iterator[None]]
+Count = Callable[[Tree, int], int]
+Test = Callable[[Tree, int], bool]
+
+
+@dataclass(frozen=True)
+class _Compiled:
+    """A compiled node pattern or condition. `count`/`exists` are set when it is pure."""
+
+    gen: Gen
+    count: Count | None = None
+    exists: Test | None = None
+    # Set for a bare, pure description on the label (no relations, names, _ROOT_).
+    labels_ok: _LabelTable | None = None
+
+    @property
+    def pure(self) -> bool:
+        return self.count is not None
+
+
+# -- labels -----------------------------------------------------------------------------
+
+_CACHE_LIMIT = 200_000
+
+
+class _LabelTable(dict):
+    """label -> does it pass, filled on first sight: one dict lookup per node afterwards."""
+
+    __slots__ = ("decide",)
+
+    def __init__(self, decide: Callable[[str], bool]):
+        super().__init__()
+        self.decide = decide
+
+    def __missing__(self, label: str) -> bool:
+        if len(self) > _CACHE_LIMIT:  # words are unbounded; labels are not
+            self.clear()
+        ok = self[label] = self.decide(label)
+        return ok
+
+
+def _label_test(label: Label, negated: bool, basic: bool) -> _LabelTable | None:
+    """A table of the label test, or None when the test is not about the label (_ROOT_)."""
+    if label.kind == "root":
+        return None
+    if label.kind == "any":
+        decide = lambda s: True  # noqa: E731
+    elif label.kind == "exact":
+        allowed = frozenset(label.alternatives)
+        decide = (lambda s: basic_category(s) in allowed) if basic else allowed.__contains__
+    else:
+        search = re.compile(label.regex).search
+        decide = (lambda s: search(basic_category(s)) is not None) if basic \
+            else (lambda s: search(s) is not None)
+    if negated:
+        positive = decide
+        decide = lambda s: not positive(s)  # noqa: E731
+    return _LabelTable(decide)
+
+
+def _node_test(label: Label | None, negated: bool, basic: bool) -> Test:
+    if label is None:
+        return lambda t, n: True
+    if label.kind == "root":
+        return (lambda t, n: n != 0) if negated else (lambda t, n: n == 0)
+    if label.kind == "any":
+        return (lambda t, n: False) if negated else (lambda t, n: True)
+    table = _label_test(label, negated, basic)
+    return lambda t, n: table[t.labels[n]]
+
+
+# -- node patterns ----------------------------------------------------------------------
+
+def _compile_node(node: NodePattern, ctx: "_Context") -> _Compiled:
+    d = node.description
+    test = _node_test(d.label, d.negated, d.basic_category)
+    cond = _compile_condition(node.condition, ctx) if node.condition is not None else None
+    binds = d.name is not None or d.link is not None or bool(d.variables)
+
+    if not binds:
+        if cond is None:
+            def gen(t, n, names, vars_):
+                if test(t, n):
+                    yield
+            table = None
+            if d.label is not None and d.label.kind != "root":
+                table = _label_test(d.label, d.negated, d.basic_category)
+            return _Compiled(gen, lambda t, n: 1 if test(t, n) else 0, test, table)
+        if cond.pure:
+            ccount, cexists = cond.count, cond.exists
+
+            def gen(t, n, names, vars_):
+                if test(t, n):
+                    for _ in range(ccount(t, n)):
+                        yield
+            return _Compiled(gen, lambda t, n: ccount(t, n) if test(t, n) else 0,
+                             lambda t, n: test(t, n) and cexists(t, n))
+        cgen = cond.gen
+
+        def gen(t, n, names, vars_):
+            if test(t, n):
+                yield from cgen(t, n, names, vars_)
+        return _Compiled(gen)
+
+    name, link, basic = d.name, d.link, d.basic_category
+    groups = tuple((g.group, g.variable) for g in d.variables)
+    search = re.compile(d.label.regex).search if groups else None
+    cgen = cond.gen if cond is not None else None
+
+    def gen(t, n, names, vars_):
+        if not test(t, n):
+            return
+        if link is not None:
+            other = names.get(link)
+            if other is not None:
+                mine, theirs = t.labels[n], t.labels[other]
+                if basic:
+                    mine, theirs = basic_category(mine), basic_category(theirs)
+                if mine != theirs:
+                    return
+        bound_name = False
+        if name is not None:
+            current = names.get(name)
+            if current is None:
+                names[name] = n
+                bound_name = True
+            elif current != n:
+                return
+        bound_vars: list[str] = []
+        try:
+            if groups:
+                m = search(basic_category(t.labels[n]) if basic else t.labels[n])
+                if m is None:
+                    return
+                for group, var in groups:
+                    value = m.group(group) or ""
+                    current = vars_.get(var)
+                    if current is None:
+                        vars_[var] = value
+                        bound_vars.append(var)
+                    elif current != value:
+                        return
+            if cgen is None:
+                yield
+            else:
+                yield from cgen(t, n, names, vars_)
+        finally:
+            if bound_name:
+                del names[name]
+            for var in bound_vars:
+                del vars_[var]
+    return _Compiled(gen)
+
+
+# -- conditions -------------------------------------------------------------------------
+
+def _compile_condition(c: Condition, ctx: "_Context") -> _Compiled:
+    if isinstance(c, RelatedTo):
+        return _compile_related(c, ctx)
+    if isinstance(c, And):
+        return _compile_and([_compile_condition(p, ctx) for p in c.parts])
+    if isinstance(c, Or):
+        return _compile_or([_compile_condition(p, ctx) for p in c.parts])
+    if isinstance(c, Not):
+        return _compile_not(_compile_condition(c.part, ctx))
+    if isinstance(c, Optional):
+        return _compile_optional(_compile_condition(c.part, ctx))
+    if isinstance(c, ChildSequence):
+        return _compile_sequence([_compile_node(k, ctx) for k in c.children])
+    raise TypeError(f"not a Tregex condition: {c!r}")
+
+
+def _compile_related(c: RelatedTo, ctx: "_Context") -> _Compiled:
+    r = c.relation
+    if r.chain is not None:
+        ch: ChainLabel = r.chain
+        cands = rel.chain_candidates(r.op, _node_test(ch.label, ch.negated, ch.basic_category))
+    else:
+        cands = rel.candidates(r.op, r.index)
+    target = _compile_node(c.target, ctx)
+    tgen = target.gen
+
+    def gen(t, n, names, vars_):
+        for m in cands(t, n):
+            yield from tgen(t, m, names, vars_)
+
+    if not target.pure:
+        return _Compiled(gen)
+    table = target.labels_ok
+    if table is not None:
+        # The hot case (`< NN`, `$+ /^JJ/`): count targets by label, no calls per node.
+        def count(t, n):
+            labels = t.labels
+            total = 0
+            for m in cands(t, n):
+                if table[labels[m]]:
+                    total += 1
+            return total
+
+        def exists(t, n):
+            labels = t.labels
+            for m in cands(t, n):
+                if table[labels[m]]:
+                    return True
+            return False
+        return _Compiled(gen, count, exists)
+    tcount, texists = target.count, target.exists
+
+    def count(t, n):
+        total = 0
+        for m in cands(t, n):
+            total += tcount(t, m)
+        return total
+
+    def exists(t, n):
+        for m in cands(t, n):
+            if texists(t, m):
+                return True
+        return False
+    return _Compiled(gen, count, exists)
+
+
+def _compile_and(parts: list[_Compiled]) -> _Compiled:
+    if all(p.pure for p in parts):
+        counts = [p.count for p in parts]
+        tests = [p.exists for p in parts]
+
+        def count(t, n):
+            total = 1
+            for f in counts:
+                total *= f(t, n)
+                if not total:
+                    return 0
+            return total
+
+        def exists(t, n):
+            for f in tests:
+                if not f(t, n):
+                    return False
+            return True
+
+        def gen(t, n, names, vars_):
+            for _ in range(count(t, n)):
+                yield
+        return _Compiled(gen, count, exists)
+
+    # Pure conjuncts are checked first (cheap, and they prune), then the ways are
+    # enumerated in pattern order so matches come out in Tregex's order.
+    pure_tests = [p.exists for p in parts if p.pure]
+    steps = [(p.pure, p.count if p.pure else p.gen) for p in parts]
+    last = len(steps)
+
+    def walk(i, t, n, names, vars_):
+        if i == last:
+            yield
+            return
+        is_pure, f = steps[i]
+        if is_pure:
+            for _ in range(f(t, n)):
+                yield from walk(i + 1, t, n, names, vars_)
+        else:
+            for _ in f(t, n, names, vars_):
+                yield from walk(i + 1, t, n, names, vars_)
+
+    def gen(t, n, names, vars_):
+        for test in pure_tests:
+            if not test(t, n):
+                return
+        yield from walk(0, t, n, names, vars_)
+    return _Compiled(gen)
+
+
+def _compile_or(parts: list[_Compiled]) -> _Compiled:
+    gens = [p.gen for p in parts]
+
+    def gen(t, n, names, vars_):
+        for g in gens:
+            yield from g(t, n, names, vars_)
+
+    if not all(p.pure for p in parts):
+        return _Compiled(gen)
+    counts = [p.count for p in parts]
+    tests = [p.exists for p in parts]
+    return _Compiled(gen, lambda t, n: sum(f(t, n) for f in counts),
+                     lambda t, n: any(f(t, n) for f in tests))
+
+
+def _any_way(part: _Compiled, t: Tree, n: int, names: Names, vars_: Vars) -> bool:
+    if part.exists is not None:
+        return part.exists(t, n)
+    g = part.gen(t, n, names, vars_)
+    try:
+        for _ in g:
+            return True
+        return False
+    finally:
+        g.close()  # undoes the bindings made on the way to the first match
+
+
+def _compile_not(part: _Compiled) -> _Compiled:
+    if part.pure:
+        pexists = part.exists
+
+        def gen(t, n, names, vars_):
+            if not pexists(t, n):
+                yield
+        return _Compiled(gen, lambda t, n: 0 if pexists(t, n) else 1,
+                         lambda t, n: not pexists(t, n))
+
+    def gen(t, n, names, vars_):
+        if not _any_way(part, t, n, names, vars_):
+            yield
+    return _Compiled(gen)
+
+
+def _compile_optional(part: _Compiled) -> _Compiled:
+    pgen = part.gen
+
+    def gen(t, n, names, vars_):
+        matched = False
+        for _ in pgen(t, n, names, vars_):
+            matched = True
+            yield
+        if not matched:
+            yield
+
+    if not part.pure:
+        return _Compiled(gen)
+    pcount = part.count
+    return _Compiled(gen, lambda t, n: max(1, pcount(t, n)), lambda t, n: True)
+
+
+def _compile_sequence(children: list[_Compiled]) -> _Compiled:
+    k = len(children)
+    gens = [c.gen for c in children]
+
+    def walk(i, t, kids, names, vars_):
+        if i == k:
+            yield
+            return
+        for _ in gens[i](t, kids[i], names, vars_):
+            yield from walk(i + 1, t, kids, names, vars_)
+
+    def gen(t, n, names, vars_):
+        kids = t.children[n]
+        if len(kids) == k:
+            yield from walk(0, t, kids, names, vars_)
+
+    if not all(c.pure for c in children):
+        return _Compiled(gen)
+    counts = [c.count for c in children]
+    tests = [c.exists for c in children]
+
+    def count(t, n):
+        kids = t.children[n]
+        if len(kids) != k:
+            return 0
+        total = 1
+        for f, m in zip(counts, kids):
+            total *= f(t, m)
+            if not total:
+                return 0
+        return total
+
+    def exists(t, n):
+        kids = t.children[n]
+        return len(kids) == k and all(f(t, m) for f, m in zip(tests, kids))
+    return _Compiled(gen, count, exists)
+
+
+# -- whole patterns ---------------------------------------------------------------------
+
+class _Context:
+    """Compile-time state shared by one pattern's parts (room for per-pattern caches)."""
+
+
+def _root_candidates(alternatives: tuple[NodePattern, ...]):
+    """A function giving the nodes worth trying as match roots (preorder), or None for all.
+    Exact labels are looked up in the tree's label index; other label tests go through one
+    table lookup per node."""
+    exact: set[str] = set()
+    tables: list[_LabelTable] = []
+    root = False
+    for alt in alternatives:
+        d = alt.description
+        if d.label is None or (d.label.kind == "any" and not d.negated):
+            return None
+        if d.label.kind == "root":
+            if d.negated:
+                return None
+            root = True
+        elif d.label.kind == "exact" and not d.negated and not d.basic_category:
+            exact.update(d.label.alternatives)
+        else:
+            tables.append(_label_test(d.label, d.negated, d.basic_category))
+    wanted = tuple(sorted(exact))
+    if tables:
+        others = tables
+        table = _LabelTable(lambda s: s in exact or any(tb[s] for tb in others))
+        if root:
+            return lambda t: [n for n, lab in enumerate(t.labels) if n == 0 or table[lab]]
+        return lambda t: [n for n, lab in enumerate(t.labels) if table[lab]]
+
+    def nodes(t: Tree):
+        index = t.label_index()
+        picked = [index[lab] for lab in wanted if lab in index]
+        if root:
+            picked.append((0,))
+        if len(picked) == 1:
+            return picked[0]
+        return sorted(set().union(*picked))
+    return nodes
+
+
+class Pattern:
+    """A compiled Tregex pattern; `matches(tree)` is cheap to call on many trees."""
+
+    def __init__(self, ast: PatternAST, source: str = "<pattern>"):
+        self.ast = ast
+        self.text = ast.text
+        self.source = source
+        ctx = _Context()
+        self._alternatives = [_compile_node(a, ctx) for a in ast.alternatives]
+        self._roots = _root_candidates(ast.alternatives)
+        # (count, gen) per alternative; count is None unless the alternative is pure.
+        self._plan = [(a.count, a.gen) for a in self._alternatives]
+        descriptions = [d for a in ast.alternatives for d in iter_descriptions(a)]
+        self.names: frozenset[str] = frozenset(d.name for d in descriptions if d.name)
+        self.variables: frozenset[str] = frozenset(
+            g.variable for d in descriptions for g in d.variables)
+
+    def __repr__(self) -> str:
+        return f"compile_pattern({self.text!r})"
+
+    def _nodes(self, tree: Tree):
+        return range(len(tree.labels)) if self._roots is None else self._roots(tree)
+
+    def matches(self, tree: Tree) -> Iterator[Match]:
+        """Every match in `tree`, in Tregex's order and multiplicity."""
+        alts = self._plan
+        names: Names = {}
+        vars_: Vars = {}
+        if len(alts) == 1 and alts[0][0] is not None:
+            count = alts[0][0]
+            for n in self._nodes(tree):
+                k = count(tree, n)
+                while k:
+                    k -= 1
+                    yield Match(n, {}, {})
+            return
+        for n in self._nodes(tree):
+            for count, gen in alts:
+                if count is not None:
+                    for _ in range(count(tree, n)):
+                        yield Match(n, {}, {})
+                else:
+                    for _ in gen(tree, n, names, vars_):
+                        yield Match(n, dict(names), dict(vars_))
+
+    def first_match(self, tree: Tree) -> Match | None:
+        it = self.matches(tree)
+        try:
+            return next(it, None)
+        finally:
+            it.close()
+
+    def matching_nodes(self, tree: Tree) -> list[int]:
+        """The distinct nodes where the pattern matches, in preorder (no multiplicity)."""
+        out = []
+        for n in self._nodes(tree):
+            for alt in self._alternatives:
+                if alt.exists is not None:
+                    if alt.exists(tree, n):
+                        out.append(n)
+                        break
+                elif _any_way(alt, tree, n, {}, {}):
+                    out.append(n)
+                    break
+        return out
+
+    def count(self, tree: Tree) -> int:
+        return sum(1 for _ in self.matches(tree))
+
+
+def compile_ast(ast: PatternAST, source: str = "<pattern>") -> Pattern:
+    return Pattern(ast, source)
+
+
+def compile_pattern(text: str, source: str = "<pattern>", origin: tuple[int, int] = (1, 1)) -> Pattern:
+    """Compile Tregex pattern `text`; a SourceError (file:line:col, caret) if it is malformed.
+    `origin` is where `text` starts in `source` (1-based line, column)."""
+    ast = parse_pattern(text, source, origin)
+    try:
+        return Pattern(ast, source)
+    except RecursionError:
+        raise PatternSyntaxError("the pattern is nested too deeply", source=source, text=text,
+                                 line=origin[0], column=origin[1]) from None

@@ -1,0 +1,172 @@
+"""What running a rule set produces: records for the plan compiler and a firing trace.
+
+These are the contract with the plan compiler (see docs/progress/rulefiles.md): frozen
+values that carry the node spans they came from, so the compiler never re-reads trees.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+from manualplan.trees.tree import Tree
+
+# Sentence position of a word that surgery inserted (it has none in the input sentence).
+NO_POSITION = -1
+
+
+@dataclass(frozen=True)
+class NodeSpan:
+    """One node of the tree a rule ran on, with the words under it.
+
+    `node` indexes that tree (for emit stages: `RuleResult.pruned`); `first_leaf` and
+    `last_leaf` are 0-based token positions in the *input* sentence, so they stay true
+    after surgery removed words before the node. `tags[i]` is the part-of-speech tag of
+    `words[i]` ('' where a word has no preterminal above it).
+    """
+
+    label: str
+    node: int
+    first_leaf: int
+    last_leaf: int
+    words: tuple[str, ...]
+    tags: tuple[str, ...]
+    ptb: str
+
+    @property
+    def text(self) -> str:
+        return " ".join(self.words)
+
+    def describe(self) -> str:
+        """`NP "the key" [1-2]`: label, words and sentence positions, for people."""
+        where = (f"[{self.first_leaf}]" if self.first_leaf == self.last_leaf
+                 else f"[{self.first_leaf}-{self.last_leaf}]")
+        return f'{self.label} "{self.text}" {where}'
+
+
+FieldValue = NodeSpan | str | None
+
+
+@dataclass(frozen=True)
+class Record:
+    """A typed record an `emit` produced: `type(field=..., ...)` anchored at the matched node.
+
+    A field is a NodeSpan (a named node), a str (a literal in the emit), or None (an
+    optional `name?` the match left unbound). `rule` is the rule id `file.rules:rule`.
+    """
+
+    type: str
+    rule: str
+    stage: str
+    anchor: NodeSpan
+    fields: Mapping[str, FieldValue]
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.fields, MappingProxyType):
+            object.__setattr__(self, "fields", MappingProxyType(dict(self.fields)))
+
+    def __hash__(self) -> int:
+        return hash((self.type, self.rule, self.stage, self.anchor, tuple(self.fields.items())))
+
+    def __eq__(self, other: object) -> bool:
+        return (isinstance(other, Record) and (self.type, self.rule, self.stage, self.anchor)
+                == (other.type, other.rule, other.stage, other.anchor)
+                and dict(self.fields) == dict(other.fields))
+
+    def __reduce__(self):
+        # A mappingproxy cannot be pickled; the plain dict can (and is wrapped again).
+        return (Record, (self.type, self.rule, self.stage, self.anchor, dict(self.fields)))
+
+    def words(self, name: str) -> str | None:
+        """A field as plain text: a node's words joined by spaces, a literal as it is."""
+        value = self.fields.get(name)
+        return value.text if isinstance(value, NodeSpan) else value
+
+    def describe(self) -> str:
+        """`action(verb="Press", object="the key", location=none)`: the words of each field."""
+        return format_record(self.type, {k: self.words(k) for k in self.fields})
+
+
+def format_record(type_: str, fields: Mapping[str, str | None]) -> str:
+    """The one-line form examples are written in: `type(name="words", other=none)`."""
+    parts = [f"{k}=none" if v is None else f"{k}={_quote(v)}" for k, v in fields.items()]
+    return f"{type_}({', '.join(parts)})"
+
+
+def _quote(text: str) -> str:
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+@dataclass(frozen=True)
+class Firing:
+    """One application of a rule: which rule fired on which subtree, and what came of it.
+
+    `before` is the PTB of the matched subtree; `after` is its PTB after a surgery
+    application (None when it was pruned away), or the record an emit made, in its
+    one-line form. `record` is that record (emit firings only).
+    """
+
+    stage: str
+    rule: str
+    span: NodeSpan
+    before: str
+    after: str | None
+    record: Record | None = None
+
+
+@dataclass(frozen=True)
+class Skip:
+    """A match an emit rule did not turn into a record, and why (a node already claimed)."""
+
+    stage: str
+    rule: str
+    span: NodeSpan
+    reason: str
+
+
+@dataclass(frozen=True)
+class RuleResult:
+    """The input tree, the tree after all surgery, the records, and the trace."""
+
+    tree: Tree
+    pruned: Tree | None
+    records: tuple[Record, ...]
+    fired: tuple[Firing, ...]
+    skipped: tuple[Skip, ...] = field(default=())
+
+
+def leaf_positions(original: Tree, edited: Tree) -> tuple[int, ...]:
+    """For each leaf of `edited`, its position among `original`'s leaves (NO_POSITION if new).
+
+    Surgery works on nested values, so leaf identity is not carried through it; prune,
+    delete, excise and relabel keep the surviving words in order, which an alignment of
+    the two word sequences recovers exactly.
+    """
+    if edited is original or edited == original:
+        return tuple(range(len(original.leaf_nodes)))
+    import difflib
+    a = [original.labels[n] for n in original.leaf_nodes]
+    b = [edited.labels[n] for n in edited.leaf_nodes]
+    positions = [NO_POSITION] * len(b)
+    matcher = difflib.SequenceMatcher(None, a, b, autojunk=False)
+    for block in matcher.get_matching_blocks():
+        for k in range(block.size):
+            positions[block.b + k] = block.a + k
+    return tuple(positions)
+
+
+def node_span(tree: Tree, node: int, positions: Sequence[int]) -> NodeSpan:
+    """The NodeSpan of `node` in `tree`; `positions` maps its leaves to sentence positions."""
+    lo, hi = tree.leaf_lo[node], tree.leaf_hi[node]
+    leaves = tree.leaf_nodes[lo:hi + 1]
+    words = tuple(tree.labels[n] for n in leaves)
+    tags = tuple(_tag(tree, n) for n in leaves)
+    known = [p for p in positions[lo:hi + 1] if p != NO_POSITION]
+    first, last = (min(known), max(known)) if known else (NO_POSITION, NO_POSITION)
+    return NodeSpan(tree.labels[node], node, first, last, words, tags, tree.to_ptb(node))
+
+
+def _tag(tree: Tree, leaf: int) -> str:
+    parent = tree.parent[leaf]
+    return tree.labels[parent] if parent >= 0 and len(tree.children[parent]) == 1 else ""

@@ -1,0 +1,175 @@
+"""Keyframes → joint trajectory → simulation.
+
+A primitive describes its motion as gripper keyframes (tool poses plus a gripper command).
+All keyframes are solved by IK first, each seeded by the previous one, so an unreachable
+pose fails before the robot moves; the joint keyframes are then joined by a shape-preserving
+cubic (no overshoot, zero end velocities) and played on the station.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Callable
+
+import numpy as np
+
+from manualplan.sim.ik import IkSolver, PoseTarget
+from manualplan.sim.scene import GRIPPER_JOINT, Station
+
+JOINT_SPEED = 0.8        # rad/s (or m/s) the slowest-allowed joint moves between keyframes
+BASE_SPEED = 0.3         # m/s
+MIN_SEGMENT = 0.4        # s
+STRAIGHT_STEP = 0.03     # m between IK waypoints of a straight tool move
+
+
+@dataclass(frozen=True)
+class Keyframe:
+    name: str
+    target: PoseTarget | None = None      # None: the arm stays where the last keyframe left it
+    gripper: float | None = None          # r_gripper_l_finger_joint command, None: unchanged
+    move_base: bool = False
+    # With move_base: place the base so these poses (the deeper ones the motion goes on to)
+    # are reachable too, then solve `target` from there with the base fixed; placing it for
+    # the approach pose alone can leave the rest of the motion out of reach.
+    base_for: PoseTarget | tuple[PoseTarget, ...] | None = None
+    touching: tuple = ()                  # bodies this pose may touch (left out of min distance)
+    duration: float | None = None         # s; None: from the joint distance
+    joint_offsets: tuple[tuple[str, float], ...] = ()   # added to the solved pose (turn a wrist)
+
+
+class MotionError(Exception):
+    """A keyframe had no IK solution; carries which one and why."""
+
+    def __init__(self, keyframe: str, message: str, measured: dict):
+        super().__init__(f"no reachable pose for {keyframe}: {message}")
+        self.keyframe = keyframe
+        self.measured = measured
+
+
+@dataclass
+class MotionContext:
+    """What a primitive needs: the station and an IK solver sharing its plant."""
+
+    station: Station
+    ik: IkSolver
+    ik_times: list[float] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class Knot:
+    """One joint-space point of the trajectory."""
+
+    posture: np.ndarray            # actuated joint positions
+    duration: float | None         # s from the previous knot; None: from the joint distance
+    min_duration: float
+
+
+def solve_keyframes(ctx: MotionContext, keyframes: list[Keyframe]) -> list[Knot]:
+    """Joint knots for the keyframes, solved in order from the current state. A tool move
+    that is not a base placement is a straight line, solved at waypoints every `STRAIGHT_STEP`
+    m, each seeded by the last, so the arm stays on one IK branch instead of swinging."""
+    station = ctx.station
+    q_full = station.positions()
+    commanded = station.commanded_positions()
+    gripper = station.actuated_index(GRIPPER_JOINT)
+    knots: list[Knot] = []
+    for frame in keyframes:
+        solved: list[np.ndarray] = []
+        if frame.target is not None:
+            if frame.move_base:
+                solved = [_placed(ctx, frame, q_full)]
+            else:
+                solved = _straight_line(ctx, frame, q_full)
+            q_full = solved[-1]
+        share = 1.0 / max(1, len(solved))
+        for k, q in enumerate(solved or [None]):
+            posture = commanded if q is None else station.actuated_from_full(q, like=commanded)
+            posture = posture.copy()
+            if frame.gripper is not None:
+                posture[gripper] = frame.gripper
+            if k == len(solved or [None]) - 1:
+                for joint, offset in frame.joint_offsets:
+                    posture[station.actuated_index(joint)] += offset
+            commanded = posture
+            duration = None if frame.duration is None else frame.duration * share
+            knots.append(Knot(posture, duration, MIN_SEGMENT * share))
+    return knots
+
+
+def _checked(ctx: MotionContext, frame: Keyframe, target: PoseTarget, result) -> np.ndarray:
+    ctx.ik_times.append(result.solve_time)
+    if result.ok:
+        return result.q
+    reached = ctx.ik.tool_position(result.q)
+    raise MotionError(frame.name, result.message, {
+        "target": [round(float(v), 4) for v in target.position],
+        "closest_reached": [round(float(v), 4) for v in reached],
+        "miss_m": round(float(np.linalg.norm(reached - np.asarray(target.position))), 4),
+        "ik_attempts": result.attempts})
+
+
+def _placed(ctx: MotionContext, frame: Keyframe, q_full: np.ndarray) -> np.ndarray:
+    later = frame.base_for or ()
+    later = (later,) if isinstance(later, PoseTarget) else tuple(later)
+    targets = (frame.target, *later)
+    heading = base_heading(ctx.station, q_full, targets[-1])
+    return _checked(ctx, frame, frame.target, ctx.ik.solve_placing_base(
+        targets, q_full, heading, touching=frame.touching))
+
+
+def _straight_line(ctx: MotionContext, frame: Keyframe, q_full: np.ndarray) -> list[np.ndarray]:
+    start = ctx.ik.tool_position(q_full)
+    goal = np.asarray(frame.target.position, float)
+    steps = max(1, int(np.ceil(np.linalg.norm(goal - start) / STRAIGHT_STEP)))
+    solved, q = [], q_full
+    for k in range(1, steps + 1):
+        waypoint = replace(frame.target, position=tuple(start + (goal - start) * k / steps))
+        q = _checked(ctx, frame, waypoint, ctx.ik.solve(waypoint, q, touching=frame.touching))
+        solved.append(q)
+    return solved
+
+
+def base_heading(station: Station, q_full: np.ndarray, target: PoseTarget) -> float:
+    """World yaw the base should face for `target`: along a horizontal approach, else from
+    the base towards the target."""
+    if target.approach is not None and np.hypot(*target.approach[:2]) > 0.5:
+        return float(np.arctan2(target.approach[1], target.approach[0]))
+    x, y = (q_full[station.plant.GetJointByName(n, station.robot).position_start()]
+            for n in ("x", "y"))
+    return float(np.arctan2(target.position[1] - y, target.position[0] - x))
+
+
+def segment_durations(start: np.ndarray, knots: list[Knot], station: Station) -> list[float]:
+    base = [station.actuated_index(n) for n in ("x", "y")]
+    durations, previous = [], start
+    for knot in knots:
+        if knot.duration is not None:
+            durations.append(knot.duration)
+        else:
+            delta = np.abs(knot.posture - previous)
+            arm_time = np.max(np.delete(delta, base)) / JOINT_SPEED
+            base_time = np.max(delta[base]) / BASE_SPEED
+            durations.append(max(knot.min_duration, arm_time, base_time))
+        previous = knot.posture
+    return durations
+
+
+def joint_trajectory(start_time: float, start: np.ndarray, postures: list[np.ndarray],
+                     durations: list[float]):
+    from pydrake.trajectories import PiecewisePolynomial
+
+    times = start_time + np.concatenate([[0.0], np.cumsum(durations)])
+    knots = np.column_stack([start, *postures])
+    return PiecewisePolynomial.CubicShapePreserving(times, knots, zero_end_point_derivatives=True)
+
+
+def run_keyframes(ctx: MotionContext, keyframes: list[Keyframe],
+                  monitor: Callable[[Station], None] | None = None) -> float:
+    """Solve and play `keyframes`; returns the duration of the motion (s)."""
+    station = ctx.station
+    knots = solve_keyframes(ctx, keyframes)
+    start = station.commanded_positions()
+    durations = segment_durations(start, knots, station)
+    trajectory = joint_trajectory(station.time, start, [k.posture for k in knots], durations)
+    station.play(trajectory, monitor=monitor)
+    return float(np.sum(durations))

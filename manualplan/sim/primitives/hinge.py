@@ -1,0 +1,118 @@
+"""open / close (hinged doors, covers) and lift / lower (parts raised on a joint): move a
+point of the moving part along the path its joint gives it — pushing it with the closed
+fingertips, or holding its handle — until the joint passes its threshold."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from manualplan.sim.ik import PoseTarget
+from manualplan.sim.motion import Keyframe, MotionContext, run_keyframes
+from manualplan.sim.primitives import Effect, attempt, rounded
+from manualplan.sim.primitives.press import FINGERTIP_FRONT
+from manualplan.sim.scene import GRIPPER_CLOSED, GRIPPER_OPEN
+
+MARGIN = 0.15            # rad (or m/10) driven past the threshold, so the part's lag is covered
+WAYPOINT_STEP = 0.12     # rad between path waypoints
+PUSH_DEPTH = 0.012       # m the fingertips lead the surface they push
+STANDOFF = 0.06
+SPEED = 0.5              # rad/s along the path
+
+
+def articulate(ctx: MotionContext, joint, *, raising: bool, threshold: float,
+               handle=None, push=None) -> Effect:
+    """Drive `joint` up (`raising`) past `threshold`, or down below it. `handle`: (frame,
+    approach in frame) to grasp; `push`: (frame, direction in frame) to push at. Raising
+    prefers the handle, lowering the push point."""
+    return attempt(lambda: _articulate(ctx, joint, raising, threshold, handle, push))
+
+
+def joint_goal(joint, raising: bool, threshold: float) -> float:
+    lower, upper = joint.position_lower_limits()[0], joint.position_upper_limits()[0]
+    margin = MARGIN if joint.type_name() == "revolute" else MARGIN / 10
+    goal = threshold + margin if raising else threshold - margin
+    return float(np.clip(goal, lower + 1e-3, upper - 1e-3))
+
+
+def frame_pose_at(ctx: MotionContext, frame, joint, value: float):
+    """World pose of `frame` with `joint` at `value` and everything else as it is now."""
+    plant, context = ctx.station.plant, ctx.ik.plant_context
+    q = ctx.ik._unit_quaternions(ctx.station.positions())
+    q[joint.position_start()] = value
+    plant.SetPositions(context, q)
+    return frame.CalcPoseInWorld(context)
+
+
+def _articulate(ctx, joint, raising, threshold, handle, push) -> Effect:
+    station = ctx.station
+    read = lambda: station.joint_position(joint.name(), joint.model_instance())  # noqa: E731
+    start = read()
+    done = (lambda a: a >= threshold) if raising else (lambda a: a <= threshold)
+    if done(start):
+        return Effect(True, {"start": rounded(start), "final": rounded(start),
+                             "threshold": threshold},
+                      f"already {'up/open' if raising else 'down/closed'} "
+                      f"({start:.2f} vs threshold {threshold:.2f})")
+    goal = joint_goal(joint, raising, threshold)
+    steps = max(2, int(np.ceil(abs(goal - start) / WAYPOINT_STEP)))
+    values = np.linspace(start, goal, steps + 1)
+    use_handle = handle is not None and (raising or push is None)
+    if not use_handle and push is None:
+        return Effect(False, {"start": rounded(start)}, "no handle or push point to move it by")
+    frame, vector = handle if use_handle else push
+    poses = [frame_pose_at(ctx, frame, joint, v) for v in values]
+    segment = abs(values[1] - values[0]) / SPEED
+    # The gripper works on the moving part, next to the appliance it hangs on.
+    touching = (joint.child_body(), joint.parent_body())
+
+    if use_handle:
+        def at(X, back=0.0):
+            R = X.rotation().matrix()
+            approach = R @ (vector / np.linalg.norm(vector))
+            return PoseTarget(tuple(X.translation() - back * approach), approach=tuple(approach),
+                              fingers_perpendicular_to=tuple(R[:, 2]), approach_tolerance=0.1)
+        frames = [Keyframe("before the handle", at(poses[0], STANDOFF), GRIPPER_OPEN,
+                           move_base=True, base_for=tuple(at(X) for X in poses),
+                           touching=touching),
+                  Keyframe("grasp the handle", at(poses[0]), touching=touching),
+                  Keyframe("close on the handle", gripper=GRIPPER_CLOSED, duration=0.6)]
+        frames += [Keyframe(f"move to {v:.2f}", at(X), duration=segment, touching=touching)
+                   for v, X in zip(values[1:], poses[1:])]
+        # Backing off may tilt the wrist: only getting clear matters.
+        back_off = replace(at(poses[-1], STANDOFF), approach_tolerance=0.6,
+                           fingers_perpendicular_to=None)
+        frames += [Keyframe("let go", gripper=GRIPPER_OPEN, duration=0.5),
+                   Keyframe("back off", back_off, touching=touching)]
+    else:
+        def at(X, depth=PUSH_DEPTH):
+            direction = X.rotation().matrix() @ (vector / np.linalg.norm(vector))
+            p = X.translation() + direction * (depth - FINGERTIP_FRONT)
+            return PoseTarget(tuple(p), approach=tuple(direction), approach_tolerance=0.15)
+        frames = [Keyframe("before the push point", at(poses[0], -STANDOFF), GRIPPER_CLOSED,
+                           move_base=True, base_for=tuple(at(X) for X in poses),
+                           touching=touching),
+                  Keyframe("touch", at(poses[0], 0.0), touching=touching)]
+        frames += [Keyframe(f"push to {v:.2f}", at(X), duration=segment, touching=touching)
+                   for v, X in zip(values[1:], poses[1:])]
+        back_off = replace(at(poses[-1], -STANDOFF), approach_tolerance=0.6)
+        frames += [Keyframe("back off", back_off, touching=touching)]
+
+    extreme = [start]
+
+    def watch(s):
+        a = read()
+        extreme[0] = max(extreme[0], a) if raising else min(extreme[0], a)
+
+    run_keyframes(ctx, frames, monitor=watch)
+    station.settle(0.3, monitor=watch)
+    final = read()
+    measured = {"start": rounded(start), "final": rounded(final),
+                "extreme": rounded(extreme[0]), "threshold": threshold,
+                "by": "handle" if use_handle else "push"}
+    if done(final):
+        return Effect(True, measured, f"{joint.name()} moved {start:.2f} → {final:.2f} "
+                                      f"(threshold {threshold:.2f})")
+    return Effect(False, measured, f"{joint.name()} ended at {final:.2f}, not past "
+                                   f"{threshold:.2f} (reached {extreme[0]:.2f} on the way)")

@@ -1,0 +1,57 @@
+"""turn: grasp a knob square on, roll the wrist by the requested angle, let go; the knob's
+joint must have turned by most of that angle."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from manualplan.sim.ik import PoseTarget
+from manualplan.sim.motion import Keyframe, MotionContext, run_keyframes
+from manualplan.sim.primitives import Effect, attempt, rounded
+from manualplan.sim.scene import GRIPPER_CLOSED, GRIPPER_OPEN
+
+STANDOFF = 0.08
+ACHIEVED = 0.7           # share of the requested angle the knob must turn
+
+
+def turn(ctx: MotionContext, joint, handle, angle: float = np.pi / 2) -> Effect:
+    """Turn the knob on revolute `joint` by `angle` rad; `handle` = (grasp frame, approach in
+    that frame). The wrist roll axis is the tool's x axis, so rolling the wrist turns the
+    grasped knob about its own axis."""
+    return attempt(lambda: _turn(ctx, joint, handle, angle))
+
+
+def _turn(ctx, joint, handle, angle) -> Effect:
+    station = ctx.station
+    if handle is None:
+        return Effect(False, {}, "the knob has no grasp to turn it by")
+    frame, approach_F = handle
+    X = station.frame_pose(frame)
+    R = X.rotation().matrix()
+    approach = R @ (approach_F / np.linalg.norm(approach_F))
+
+    def at(back=0.0):
+        return PoseTarget(tuple(X.translation() - back * approach), approach=tuple(approach),
+                          fingers_perpendicular_to=tuple(R[:, 2]))
+
+    read = lambda: station.joint_position(joint.name(), joint.model_instance())  # noqa: E731
+    start = read()
+    run_keyframes(ctx, [
+        Keyframe("before the knob", at(STANDOFF), GRIPPER_OPEN, move_base=True, base_for=at()),
+        Keyframe("grasp the knob", at()),
+        Keyframe("close on the knob", gripper=GRIPPER_CLOSED, duration=0.6),
+        Keyframe("turn", gripper=GRIPPER_CLOSED, duration=max(0.6, abs(angle) / 1.0),
+                 joint_offsets=(("r_wrist_roll_joint", angle),)),
+        Keyframe("let go", gripper=GRIPPER_OPEN, duration=0.5),
+    ])
+    turned = read() - start
+    run_keyframes(ctx, [Keyframe("back off", at(STANDOFF))])
+    measured = {"start": rounded(start), "turned": rounded(turned), "requested": rounded(angle)}
+    # The knob turns the opposite way when its axis points against the tool's x axis.
+    sign = np.sign(float(np.dot(approach, R @ joint.revolute_axis()))) or 1.0
+    achieved = sign * turned
+    if achieved * np.sign(angle) >= ACHIEVED * abs(angle):
+        return Effect(True, measured, f"knob turned {np.degrees(abs(turned)):.0f} deg "
+                                      f"of {np.degrees(abs(angle)):.0f}")
+    return Effect(False, measured, f"knob turned only {np.degrees(abs(turned)):.0f} deg "
+                                   f"of {np.degrees(abs(angle)):.0f}")

@@ -1,0 +1,330 @@
+"""The simulation station: a MultibodyPlant with the PR2 and a world, joint PD control
+fed by a replaceable joint trajectory, and accessors for what the checks measure.
+
+Shaped like the "Robotic Manipulation" course's station: the diagram is built once,
+primitives hand it joint trajectories (data) and read back joint positions and poses.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from manualplan.errors import ManualplanError
+
+PR2_URL = "package://drake_models/pr2_description/urdf/pr2_simplified.urdf"
+PR2_RELATIVE = Path("pr2_description/urdf/pr2_simplified.urdf")
+TOOL_FRAME = "r_gripper_tool_frame"
+GRIPPER_JOINT = "r_gripper_l_finger_joint"
+GRIPPER_OPEN = 0.5     # rad of r_gripper_l_finger_joint; its upper limit is 0.548
+GRIPPER_CLOSED = 0.0
+
+BASE_JOINTS = ("x", "y", "theta")
+TORSO_JOINT = "torso_lift_joint"
+RIGHT_ARM = ("r_shoulder_pan_joint", "r_shoulder_lift_joint", "r_upper_arm_roll_joint",
+             "r_elbow_flex_joint", "r_forearm_roll_joint", "r_wrist_flex_joint",
+             "r_wrist_roll_joint")
+IK_JOINTS = frozenset((*BASE_JOINTS, TORSO_JOINT, *RIGHT_ARM))
+LEFT_ARM = tuple(j.replace("r_", "l_", 1) for j in RIGHT_ARM)
+
+# Postures that keep the arms clear of the robot's own front (names → rad / m).
+LEFT_TUCKED = {"l_shoulder_pan_joint": 1.6, "l_shoulder_lift_joint": 1.2,
+               "l_upper_arm_roll_joint": 1.6, "l_elbow_flex_joint": -2.0,
+               "l_wrist_flex_joint": -0.8}
+RIGHT_READY = {"r_shoulder_pan_joint": -0.6, "r_shoulder_lift_joint": 0.2,
+               "r_upper_arm_roll_joint": -1.2, "r_elbow_flex_joint": -1.6,
+               "r_wrist_flex_joint": -0.6}
+TORSO_DEFAULT = 0.2
+
+
+@dataclass(frozen=True)
+class PdGains:
+    p: float
+    d: float
+
+
+# Per joint group. The arm gains hold a 0.3 kg load within millimetres; the gripper is
+# soft so a grasp squeezes instead of crushing through the object.
+DEFAULT_GAINS = {
+    "base": PdGains(20000.0, 4000.0),
+    "torso": PdGains(20000.0, 2000.0),
+    "arm": PdGains(400.0, 40.0),
+    "wrist": PdGains(100.0, 10.0),
+    "gripper": PdGains(8.0, 0.4),
+    "head": PdGains(50.0, 5.0),
+}
+
+
+def joint_group(name: str) -> str:
+    if name in BASE_JOINTS:
+        return "base"
+    if name == TORSO_JOINT:
+        return "torso"
+    if "gripper" in name:
+        return "gripper"
+    if "wrist" in name or "forearm_roll" in name:
+        return "wrist"
+    if name.startswith(("r_", "l_")):
+        return "arm"
+    return "head"
+
+
+@dataclass(frozen=True)
+class StationConfig:
+    """How the station simulates. Defaults were measured to keep every check reliable."""
+
+    time_step: float = 5e-3
+    contact_model: str = "hydroelastic_with_fallback"   # or "point", "hydroelastic"
+    discrete_contact_approximation: str = "sap"           # SAP: the gripper's mimic couplers need it
+    drake_models: Path | None = None
+    gains: dict[str, PdGains] = field(default_factory=lambda: dict(DEFAULT_GAINS))
+    robot_base: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    robot_joints: tuple[tuple[str, float], ...] = ()     # start positions overriding the defaults
+    meshcat: object | None = None    # a pydrake Meshcat, or None for no visualizer
+
+
+def resolve_drake_models(explicit: Path | str | None) -> Path | None:
+    """The local `drake_models` directory to use, or None to let Drake fetch its own."""
+    chosen = explicit or os.environ.get("MANUALPLAN_DRAKE_MODELS") or None
+    if chosen is None:
+        return None
+    path = Path(chosen).expanduser()
+    if not (path / PR2_RELATIVE).is_file():
+        raise ManualplanError(
+            f"drake models directory {str(path)!r} has no {PR2_RELATIVE}; give a copy of "
+            "Drake's drake_models package (--drake-models DIR or MANUALPLAN_DRAKE_MODELS)")
+    return path
+
+
+def configure_packages(parser, drake_models: Path | None,
+                       packages: dict[str, Path] | None = None) -> None:
+    package_map = parser.package_map()
+    if drake_models is not None:
+        if package_map.Contains("drake_models"):
+            package_map.Remove("drake_models")
+        package_map.Add("drake_models", str(drake_models))
+    for name, path in (packages or {}).items():
+        if package_map.Contains(name):
+            package_map.Remove(name)
+        package_map.Add(name, str(path))
+
+
+def add_pr2(plant, parser, drake_models: Path | None):
+    try:
+        (robot,) = parser.AddModelsFromUrl(PR2_URL)
+    except RuntimeError as e:
+        if drake_models is None:
+            raise ManualplanError(
+                "could not load the PR2: Drake could not fetch its drake_models package "
+                f"({str(e).splitlines()[0]}); offline, give a local copy with --drake-models DIR "
+                "or MANUALPLAN_DRAKE_MODELS") from None
+        raise ManualplanError(f"could not load the PR2 from {drake_models}: {e}") from None
+    plant.RenameModelInstance(robot, "pr2")
+    return robot
+
+
+class Station:
+    """The built diagram with its simulator, plus the accessors primitives and checks use."""
+
+    def __init__(self, world_directives: str | None = None, config: StationConfig | None = None,
+                 packages: dict[str, Path] | None = None):
+        from pydrake.geometry import (CollisionFilterDeclaration, GeometrySet,
+                                      MeshcatVisualizer, MeshcatVisualizerParams, Role)
+        from pydrake.multibody.parsing import (LoadModelDirectivesFromString, Parser,
+                                               ProcessModelDirectives)
+        from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
+        from pydrake.multibody.tree import JointActuatorIndex, PdControllerGains
+        from pydrake.systems.analysis import Simulator
+        from pydrake.systems.framework import DiagramBuilder
+        from pydrake.systems.primitives import TrajectorySource
+        from pydrake.trajectories import PiecewisePolynomial
+
+        self.config = config = config or StationConfig()
+        drake_models = resolve_drake_models(config.drake_models)
+        builder = DiagramBuilder()
+        plant_config = MultibodyPlantConfig(
+            time_step=config.time_step, contact_model=config.contact_model,
+            discrete_contact_approximation=config.discrete_contact_approximation)
+        self.plant, self.scene_graph = plant, scene_graph = AddMultibodyPlant(plant_config, builder)
+        parser = Parser(plant)
+        configure_packages(parser, drake_models, packages)
+        self.robot = robot = add_pr2(plant, parser, drake_models)
+        if world_directives:
+            try:
+                directives = LoadModelDirectivesFromString(world_directives)
+                ProcessModelDirectives(directives, plant, parser)
+            except RuntimeError as e:
+                raise ManualplanError(f"could not load the world's models: {e}") from None
+        # Gravity off for the robot only: the PD loop then needs no feed-forward term.
+        plant.set_gravity_enabled(robot, False)
+        # (GetJointActuatorIndices is empty before Finalize in Drake 1.51: walk all actuators.)
+        for index in map(JointActuatorIndex, range(plant.num_actuators())):
+            actuator = plant.get_mutable_joint_actuator(index)
+            if actuator.model_instance() != robot:
+                continue
+            gains = config.gains[joint_group(actuator.joint().name())]
+            actuator.set_controller_gains(PdControllerGains(p=gains.p, d=gains.d))
+        plant.Finalize()
+
+        self.actuated_joints = tuple(plant.get_joint_actuator(i).joint()
+                                     for i in plant.GetJointActuatorIndices(robot))
+        self.actuated_names = tuple(j.name() for j in self.actuated_joints)
+        self.tool_frame = plant.GetFrameByName(TOOL_FRAME, robot)
+        self.robot_bodies = tuple(plant.get_body(i) for i in plant.GetBodyIndices(robot))
+
+        # The PR2's own collision hulls overlap at rest: filter robot–robot pairs.
+        robot_geometry = GeometrySet(
+            [g for b in self.robot_bodies for g in plant.GetCollisionGeometriesForBody(b)])
+        self.robot_geometry = robot_geometry
+        scene_graph.collision_filter_manager().Apply(
+            CollisionFilterDeclaration().ExcludeWithin(robot_geometry))
+
+        q0 = self.home_actuated_positions()
+        self.player = builder.AddSystem(TrajectorySource(
+            PiecewisePolynomial(q0.reshape(-1, 1)), output_derivative_order=1))
+        self.player.set_name("joint_trajectory")
+        builder.Connect(self.player.get_output_port(), plant.get_desired_state_input_port(robot))
+
+        self.meshcat = config.meshcat
+        self.visualizer = None
+        if self.meshcat is not None:
+            self.visualizer = MeshcatVisualizer.AddToBuilder(
+                builder, scene_graph, self.meshcat,
+                MeshcatVisualizerParams(role=Role.kIllustration))
+        self.diagram = builder.Build()
+        self.simulator = Simulator(self.diagram)
+        self.context = self.simulator.get_mutable_context()
+        self.plant_context = plant.GetMyMutableContextFromRoot(self.context)
+        q = plant.GetPositions(self.plant_context)
+        for joint, value in zip(self.actuated_joints, q0):
+            q[joint.position_start()] = value
+        plant.SetPositions(self.plant_context, q)
+        self.hold()
+        self.simulator.Initialize()
+
+    # --- recording -----------------------------------------------------------------------
+    def start_recording(self) -> None:
+        if self.visualizer is not None:
+            self.visualizer.StartRecording(set_transforms_while_recording=True)
+
+    def stop_recording(self) -> None:
+        """Stop and publish the recording to Meshcat (then `meshcat.StaticHtml()`)."""
+        if self.visualizer is not None:
+            self.visualizer.StopRecording()
+            self.visualizer.PublishRecording()
+
+    # --- state -------------------------------------------------------------------------
+    def home_actuated_positions(self) -> np.ndarray:
+        x, y, theta = self.config.robot_base
+        named = {"x": x, "y": y, "theta": theta, TORSO_JOINT: TORSO_DEFAULT,
+                 GRIPPER_JOINT: GRIPPER_CLOSED, **LEFT_TUCKED, **RIGHT_READY,
+                 **dict(self.config.robot_joints)}
+        return np.array([named.get(j.name(), 0.0) for j in self.actuated_joints])
+
+    @property
+    def time(self) -> float:
+        return self.context.get_time()
+
+    def positions(self) -> np.ndarray:
+        """All plant positions (robot and free bodies)."""
+        return self.plant.GetPositions(self.plant_context).copy()
+
+    def actuated_positions(self) -> np.ndarray:
+        q = self.plant.GetPositions(self.plant_context)
+        return np.array([q[j.position_start()] for j in self.actuated_joints])
+
+    def commanded_positions(self) -> np.ndarray:
+        """The actuated posture the robot is being driven to now (the trajectory's value)."""
+        return self.player_trajectory.value(self.time).ravel().copy()
+
+    def actuated_from_full(self, q_full: np.ndarray, like: np.ndarray) -> np.ndarray:
+        """`like` with the IK-solved joints (base, torso, right arm) taken from `q_full`."""
+        posture = like.copy()
+        for k, joint in enumerate(self.actuated_joints):
+            if joint.name() in IK_JOINTS:
+                posture[k] = q_full[joint.position_start()]
+        return posture
+
+    def actuated_index(self, name: str) -> int:
+        return self.actuated_names.index(name)
+
+    def joint_position(self, name: str, model_instance=None) -> float:
+        joint = (self.plant.GetJointByName(name, model_instance) if model_instance is not None
+                 else self.plant.GetJointByName(name))
+        return float(joint.GetOnePosition(self.plant_context))
+
+    def body_pose(self, body):
+        """World pose (RigidTransform) of a body object."""
+        return self.plant.EvalBodyPoseInWorld(self.plant_context, body)
+
+    def frame_pose(self, frame):
+        return frame.CalcPoseInWorld(self.plant_context)
+
+    def tool_pose(self):
+        return self.tool_frame.CalcPoseInWorld(self.plant_context)
+
+    # --- motion ------------------------------------------------------------------------
+    def hold(self, q_actuated: np.ndarray | None = None) -> None:
+        """Command the robot to stay at `q_actuated` (default: where it is now)."""
+        from pydrake.trajectories import PiecewisePolynomial
+        q = self.actuated_positions() if q_actuated is None else np.asarray(q_actuated)
+        self._command(PiecewisePolynomial(q.reshape(-1, 1)))
+
+    def _command(self, trajectory) -> None:
+        self.player_trajectory = trajectory
+        self.player.UpdateTrajectory(trajectory)
+
+    def play(self, trajectory, sample_period: float = 0.02, monitor=None) -> None:
+        """Simulate until the end of `trajectory` (times are absolute sim times), calling
+        `monitor(station)` every `sample_period` seconds; then hold the final posture."""
+        self._command(trajectory)
+        end = trajectory.end_time()
+        t = self.time
+        while t < end - 1e-9:
+            t = min(end, t + sample_period)
+            self.simulator.AdvanceTo(t)
+            if monitor is not None:
+                monitor(self)
+        self.hold(trajectory.value(end).ravel())
+
+    def settle(self, duration: float, sample_period: float = 0.02, monitor=None) -> None:
+        """Simulate `duration` seconds holding the current command."""
+        end = self.time + duration
+        t = self.time
+        while t < end - 1e-9:
+            t = min(end, t + sample_period)
+            self.simulator.AdvanceTo(t)
+            if monitor is not None:
+                monitor(self)
+
+    def contact_bodies(self) -> set[tuple[str, str]]:
+        """Pairs of (model instance name/body name) in contact now."""
+        results = self.plant.get_contact_results_output_port().Eval(self.plant_context)
+        pairs: set[tuple[str, str]] = set()
+        for i in range(results.num_point_pair_contacts()):
+            info = results.point_pair_contact_info(i)
+            pairs.add(self._pair(info.bodyA_index(), info.bodyB_index()))
+        for i in range(results.num_hydroelastic_contacts()):
+            info = results.hydroelastic_contact_info(i)
+            surface = info.contact_surface()
+            inspector = self.scene_graph.model_inspector()
+            a = self.plant.GetBodyFromFrameId(inspector.GetFrameId(surface.id_M())).index()
+            b = self.plant.GetBodyFromFrameId(inspector.GetFrameId(surface.id_N())).index()
+            pairs.add(self._pair(a, b))
+        return pairs
+
+    def _pair(self, a, b) -> tuple[str, str]:
+        names = sorted(self.scoped_body_name(self.plant.get_body(i)) for i in (a, b))
+        return names[0], names[1]
+
+    def scoped_body_name(self, body) -> str:
+        return f"{self.plant.GetModelInstanceName(body.model_instance())}::{body.name()}"
+
+    def robot_touches(self, body) -> bool:
+        """Whether any robot body is in contact with `body`."""
+        name = self.scoped_body_name(body)
+        return any(name in pair and any(p.startswith("pr2::") for p in pair)
+                   for pair in self.contact_bodies())

@@ -1,0 +1,105 @@
+"""Unicode normalization that never moves an offset.
+
+The tokenizer works on a *shadow* of the text: one character per original
+character, so a match at [i, j) in the shadow is the same [i, j) in the
+user's file. The shadow says what kind of character each one is (NFKC-folded
+letter, digit, space, hyphen, quote ...); the normalized token text is made
+afterwards from the original characters of each token, where NFKC may change
+the length freely (ligatures, full-width forms, `…`).
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+
+# Characters that are hyphens inside words (K‑Cup with a non-breaking hyphen is K-Cup).
+HYPHENS = frozenset("\u2010\u2011\u2212\ufe63\uff0d\u00ad")
+# Apostrophes that may sit inside a word or start a clitic (Don’t, O’Brien).
+APOSTROPHES = frozenset("'\u2019\u02bc\u2032")
+SOFT_HYPHEN = "\u00ad"
+
+# PTB escapes for brackets, as Stanford's tokenizer writes them.
+BRACKETS = {"(": "-LRB-", ")": "-RRB-", "[": "-LSB-", "]": "-RSB-", "{": "-LCB-", "}": "-RCB-"}
+
+_BRACKET = re.compile(r"[()\[\]{}]")
+
+_TO_ASCII = str.maketrans({
+    **{h: "-" for h in HYPHENS if h != SOFT_HYPHEN},
+    **{a: "'" for a in APOSTROPHES},
+})
+
+_ASCII_SPACES = str.maketrans({c: " " for c in "\t\n\r\x0b\x0c\x1c\x1d\x1e\x1f"})
+
+_shadow_cache: dict[str, str] = {}
+
+
+def shadow_char(c: str) -> str:
+    """One character standing for `c` when deciding token and line boundaries."""
+    cached = _shadow_cache.get(c)
+    if cached is not None:
+        return cached
+    s = _classify(c)
+    if len(_shadow_cache) < 65536:
+        _shadow_cache[c] = s
+    return s
+
+
+def _classify(c: str) -> str:
+    if c.isspace():
+        return " "          # lines are split on the original text, not here
+    if c == SOFT_HYPHEN:
+        return "a"          # joins the word it splits; dropped from the token text
+    category = unicodedata.category(c)
+    if category == "Cf":
+        return " "          # zero-width spaces, BOMs, bidi marks: invisible separators
+    if category.startswith("M"):
+        return "a"          # a combining mark belongs to the word before it
+    if c in APOSTROPHES:
+        return "'"
+    if c in HYPHENS:
+        return "-"
+    folded = unicodedata.normalize("NFKC", c)
+    if len(folded) == 1:
+        if folded.isspace():
+            return " "
+        if folded in APOSTROPHES:
+            return "'"
+        if folded in HYPHENS:
+            return "-"
+        return folded
+    if any(ch.isalnum() for ch in folded):
+        return "a"          # ligatures (ﬁ), ™, ㎏, ½: parts of words
+    if folded and set(folded) == {"."}:
+        return "\u2026"     # … is an ellipsis token
+    visible = folded.strip()
+    return visible[0] if visible else " "
+
+
+def shadow(text: str) -> str:
+    """The shadow of `text`: same length, one classifying character per character."""
+    if text.isascii():
+        return text.translate(_ASCII_SPACES)
+    return "".join([shadow_char(c) for c in text])
+
+
+def ptb_word(original: str) -> str:
+    """The PTB form of a word or punctuation token made from `original`."""
+    if original.isascii():      # NFKC leaves ASCII alone; tokens hold no spaces
+        return escape_brackets(original)
+    s = unicodedata.normalize("NFKC", original)
+    if not s.isascii():
+        s = "".join(ch for ch in s if unicodedata.category(ch) != "Cf")
+        s = s.translate(_TO_ASCII)
+    if s in BRACKETS:
+        return BRACKETS[s]
+    if any(ch.isspace() for ch in s):       # NFKC of a few spacing marks starts with a space
+        s = "".join(s.split())
+    return escape_brackets(s)       # ⑴ folds to "(1)": leaves never hold brackets
+
+
+def escape_brackets(token: str) -> str:
+    """`token` with brackets written as PTB escapes (-LRB- ...)."""
+    if _BRACKET.search(token) is None:
+        return token
+    return _BRACKET.sub(lambda m: BRACKETS[m.group()], token)
