@@ -63,37 +63,62 @@ def nltk_peer(parser, sentences):
         pcfg = nltk.PCFG(symbols[grammar.root], rules + lexical)
         ours, _ = viterbi(stage.compiled, scaled)
         start = time.perf_counter()
-        best = list(nltk.ViterbiParser(pcfg).parse(words))
+        best = list(nltk.ViterbiParser(pcfg, max_time=None).parse(words))
         seconds += time.perf_counter() - start
         pairs.append((ours, math.log(best[0].prob()) if best else -math.inf))
     return seconds, pairs
+
+
+def measure(path: str) -> int:
+    """Child process: only the parser and the sentences, so peak RSS is the parser's own."""
+    import json
+
+    from manualplan.parse.pcfg import PcfgParser
+
+    load = time.perf_counter()
+    parser = PcfgParser.load_default()
+    parser.parse(["Warm", "up", "."])  # compile (or load the cached) kernels
+    print(f"model {parser.model}: loaded and warmed up in {time.perf_counter() - load:.2f} s")
+    for name, sentences in json.loads(Path(path).read_text(encoding="utf-8")):
+        wall, cpu = timed(parser, sentences)
+        tokens = sum(map(len, sentences))
+        print(f"{name}: {len(sentences)} sentences ({tokens / len(sentences):.1f} tokens avg): "
+              f"{len(sentences) / wall:.1f} sentences/s wall, {len(sentences) / cpu:.1f} /s CPU")
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(f"peak RSS of the parsing process: {peak:.0f} MB")
+    return 0
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--peer-sentences", type=int, default=3)
     ap.add_argument("--peer-max-tokens", type=int, default=7)
+    ap.add_argument("--child", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
+    if args.child:
+        return measure(args.child)
+
+    import json
+    import subprocess
+    import tempfile
 
     from manualplan.parse.pcfg import PcfgParser, corpus
     from manualplan.trees import Tree
 
-    load = time.perf_counter()
-    parser = PcfgParser.load_default()
-    parser.parse(["Warm", "up", "."])  # compile (or load the cached) kernels
-    print(f"model {parser.model}: loaded and warmed up in {time.perf_counter() - load:.2f} s")
     wsj = [Tree(t).words() for t in corpus.wsj_trees(corpus.WSJ_TEST_FILES)]
     short = [w for w in wsj if len(w) <= 25]
     instructions = [Tree(t).words() for t in corpus.instruction_trees("test")]
-    for name, sentences in (("WSJ <= 25 tokens", short), ("instruction test", instructions)):
-        if not sentences:
-            continue
-        wall, cpu = timed(parser, sentences)
-        tokens = sum(map(len, sentences))
-        print(f"{name}: {len(sentences)} sentences ({tokens / len(sentences):.1f} tokens avg): "
-              f"{len(sentences) / wall:.1f} sentences/s wall, {len(sentences) / cpu:.1f} /s CPU")
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    print(f"peak RSS: {peak:.0f} MB")
+    sets = [(n, s) for n, s in (("WSJ <= 25 tokens", short), ("instruction test", instructions)) if s]
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
+        json.dump(sets, f)
+    try:
+        done = subprocess.run([sys.executable, __file__, "--child", f.name])
+    finally:
+        os.unlink(f.name)
+    if done.returncode:
+        return done.returncode
+    parser = PcfgParser.load_default()
+    parser.parse(["Warm", "up", "."])
 
     peer = [w for w in short if len(w) <= args.peer_max_tokens][:args.peer_sentences]
     if peer:

@@ -9,7 +9,8 @@ the same nodes where their semantics agree, and prints trees per second per tool
 ratios. Tree conversion is done before timing. Our per-tree caches (label index, leaf
 edges, heads) live on the tree: by default they are kept across patterns, as when a rule
 set runs many patterns over one parse; `--cold` clears them before every pattern, as for
-the fresh trees Tsurgeon makes, so their cost is counted every time.
+the fresh trees Tsurgeon makes, so their cost is counted every time. Times are CPU
+seconds of this process (time.process_time), steadier than wall time on a shared machine.
 """
 
 from __future__ import annotations
@@ -107,9 +108,11 @@ def run_pytregex(pattern: str, ptrees_pytregex, node_index):
 
 
 def timed(fn, *args):
-    start = time.perf_counter()
+    # CPU time of this process: the machine is shared, and wall time mostly measures the
+    # neighbours (the tools are single-threaded, so CPU time is what they cost).
+    start = time.process_time()
     out = fn(*args)
-    return out, time.perf_counter() - start
+    return out, time.process_time() - start
 
 
 def main() -> int:
@@ -130,7 +133,7 @@ def main() -> int:
           f"our per-tree caches {'cleared per pattern' if args.cold else 'kept across patterns'}\n")
 
     if args.profile:
-        prof = cProfile.Profile()
+        prof = cProfile.Profile(time.process_time)
         prof.enable()
         for pat, _ in PATTERNS:
             if args.cold:

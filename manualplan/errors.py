@@ -38,10 +38,11 @@ def position_of(text: str, offset: int, source: str = "<string>") -> SourcePosit
 
 def caret_excerpt(text: str, line: int, column: int) -> str:
     """The offending line with a caret under `column` (both 1-based)."""
-    lines = text.splitlines() or [""]
+    # Split on "\n" only: positions count only "\n" (splitlines also breaks at \x0c, \u2028…).
+    lines = text.split("\n")
     if not 1 <= line <= len(lines):
         return ""
-    shown = lines[line - 1].expandtabs(1)
+    shown = lines[line - 1].rstrip("\r").expandtabs(1)
     return f"    {shown}\n    {' ' * (column - 1)}^"
 
 

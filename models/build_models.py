@@ -348,8 +348,8 @@ def thermos_pot() -> Model:
                 span_box("lid_tab", (-0.25, -0.19), (-0.025, 0.025), (0.0, 0.015), GREY)),
         0.2, xyz=(0.1, 0.0, 0.3),
         frames=(Frame("lid_handle", (-0.235, 0.0, 0.0075), PINCH_RPY),))
-    lock, lock_joint = button("lock_unlock_key", "body", panel_face, 0.035, 0.26, AMBER)
-    push, push_joint = button("push_key", "body", panel_face, -0.035, 0.26, BLUE)
+    lock, lock_joint = button("lock_unlock_key", "body", panel_face, 0.035, 0.245, AMBER)
+    push, push_joint = button("push_key", "body", panel_face, -0.035, 0.245, BLUE)
     lid_hinge = Joint("lid_hinge", "revolute", "body", "lid", (0.0, 1.0, 0.0), 0.0, 1.8, 0.05)
     return Model("thermos_pot", "An electric water thermos pot: Lock/Unlock and Push keys, spout, lid.",
                  (body, lid, lock, push), (lid_hinge, lock_joint, push_joint))
@@ -366,14 +366,14 @@ def cup() -> Model:
 
 
 def coffee_cup() -> Model:
-    radius, height = 0.036, 0.095
+    radius, height = 0.036, 0.085
     return Model(
-        "coffee_cup", "A coffee mug, 72 mm across, its handle at the back (+x), 0.15 kg.",
+        "coffee_cup", "A coffee mug, 72 mm across, 85 mm high, its handle at the back (+x), 0.15 kg.",
         (Link("coffee_cup",
               (Part("mug_wall", Cylinder(radius, height, (0.0, 0.0, height / 2)), WHITE),
-               Part("mug_handle", Box((0.02, 0.012, 0.06), (radius + 0.008, 0.0, 0.05)), WHITE)),
+               Part("mug_handle", Box((0.02, 0.012, 0.05), (radius + 0.008, 0.0, 0.045)), WHITE)),
               0.15, compliant=True,
-              frames=(Frame("side_grasp", (0.0, 0.0, 0.055)),
+              frames=(Frame("side_grasp", (0.0, 0.0, 0.05)),
                       Frame("mug_top", (0.0, 0.0, height)))),))
 
 
@@ -389,26 +389,30 @@ def kcup() -> Model:
 def coffee_maker() -> Model:
     # Footprint x in [-0.17, 0.13], y in [-0.12, 0.12]. A base plate with the drip tray at the
     # front; a column at the back holding the hot water tank (cover on top); a head over the
-    # tray with the K-Cup housing (an open-topped 60 mm square pocket) under the front facing.
+    # tray with the K-Cup housing (an open-topped 70 mm square pocket, 50 mm deep) under the
+    # front facing. Kept low (cover hinge 0.29 m up) so the PR2 can push the open cover shut.
+    head = (0.165, 0.245)                 # the head's bottom and top
+    column_top = 0.29
     body = Link(
         "body",
         (span_box("base_plate", (-0.17, 0.13), (-0.12, 0.12), (0.0, 0.03), DARK),
-         span_box("column", (-0.03, 0.13), (-0.12, 0.12), (0.03, 0.33), DARK),
-         span_box("head_front", (-0.17, -0.135), (-0.12, 0.12), (0.2, 0.28), DARK),
-         span_box("head_back", (-0.065, -0.03), (-0.12, 0.12), (0.2, 0.28), DARK),
-         span_box("head_left", (-0.135, -0.065), (0.035, 0.12), (0.2, 0.28), DARK),
-         span_box("head_right", (-0.135, -0.065), (-0.12, -0.035), (0.2, 0.28), DARK),
-         span_box("housing_floor", (-0.135, -0.065), (-0.035, 0.035), (0.2, 0.23), GREY)),
+         span_box("column", (-0.03, 0.13), (-0.12, 0.12), (0.03, column_top), DARK),
+         span_box("head_front", (-0.17, -0.135), (-0.12, 0.12), head, DARK),
+         span_box("head_back", (-0.065, -0.03), (-0.12, 0.12), head, DARK),
+         span_box("head_left", (-0.135, -0.065), (0.035, 0.12), head, DARK),
+         span_box("head_right", (-0.135, -0.065), (-0.12, -0.035), head, DARK),
+         span_box("housing_floor", (-0.135, -0.065), (-0.035, 0.035), (head[0], head[1] - 0.05),
+                  GREY)),
         4.0,
-        frames=(Frame("kcup_housing", (-0.1, 0.0, 0.23)),
-                Frame("hot_water_tank", (0.05, 0.0, 0.2))))
+        frames=(Frame("kcup_housing", (-0.1, 0.0, head[1] - 0.05)),
+                Frame("hot_water_tank", (0.05, 0.0, 0.16))))
     drip_tray = Link(
         "drip_tray", (span_box("tray", (-0.16, -0.04), (-0.07, 0.07), (0.03, 0.045), GREY),),
         0.2, frames=(Frame("dispense_area", (-0.1, 0.0, 0.045)),))
     tray_weld = Joint("drip_tray_mount", "fixed", "body", "drip_tray")
     # The facing and the tank cover are counterweighted (centre of mass on the hinge line) and
     # damped, like friction hinges: they stay where the robot leaves them.
-    facing_hinge_at = (-0.03, 0.0, 0.30)
+    facing_hinge_at = (-0.03, 0.0, head[1] + 0.02)
     facing = Link(
         "front_facing",
         (Part("facing_plate", Box((0.14, 0.24, 0.02), (-0.07, 0.0, -0.01)), GREY),
@@ -420,18 +424,19 @@ def coffee_maker() -> Model:
     # The tank cover is hinged at its front edge (set 3 cm behind the facing's hinge, so the
     # two clear each other when both are up): open, its top faces the robot, which closes it
     # by pushing that face forward and down.
-    cover_hinge_at = (0.0, 0.0, 0.33)
+    cover_hinge_at = (0.0, 0.0, column_top)
     cover = Link(
         "tank_cover",
         (Part("cover_plate", Box((0.13, 0.24, 0.015), (0.065, 0.0, 0.0075)), WHITE),
          span_box("cover_handle", (0.105, 0.125), (-0.04, 0.04), (0.015, 0.035), WHITE)),
         0.15, xyz=cover_hinge_at, com_override=(0.0, 0.0, 0.0),
         frames=(Frame("tank_cover_handle_grasp", (0.115, 0.0, 0.025), TOP_GRASP_RPY),
-                Frame("tank_cover_push_point", (0.085, 0.0, 0.015), TOP_GRASP_RPY)))
+                Frame("tank_cover_push_point", (0.05, 0.0, 0.015), TOP_GRASP_RPY)))
     cover_hinge = Joint("tank_cover_hinge", "revolute", "body", "tank_cover",
                         (0.0, -1.0, 0.0), 0.0, 1.3, 0.3)
-    brew, brew_joint = button("brew_button", "body", -0.17, -0.085, 0.24, BLUE)
-    marking, marking_joint = button("water_marking_button", "body", -0.17, 0.085, 0.24, AMBER)
+    brew, brew_joint = button("brew_button", "body", -0.17, -0.085, head[0] + 0.04, BLUE)
+    marking, marking_joint = button("water_marking_button", "body", -0.17, 0.085, head[0] + 0.04,
+                                    AMBER)
     return Model(
         "coffee_maker",
         "A single-serve (K-Cup) coffee maker: tank cover, front facing, K-Cup housing, drip tray.",

@@ -147,3 +147,12 @@ def test_fixture_pipeline_check_test_and_trace(capsys, tmp_path):
     assert "normalize: 10-prune.rules:drop_punctuation fired on . \".\" [5]" in out
     assert 'prune: 10-prune.rules:purpose_clause fired on S "to fill" [3-4]' in out
     assert "result: (ROOT (S (VP (VB Place) (NP (DT a) (NN cup)))))" in out
+
+
+def test_test_can_select_rules(tmp_path, capsys):
+    path = write(tmp_path, "x.rules", EXTRACT)
+    assert main(["rules", "test", "-k", "alone", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "verb_object" not in out and "0 passed, 0 failed; 1 rule without examples" in out
+    assert main(["rules", "test", "-k", "nothing-like-this", str(path)]) == 2
+    assert "no rule id contains 'nothing-like-this'" in capsys.readouterr().err

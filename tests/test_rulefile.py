@@ -395,3 +395,11 @@ def test_operation_indented_less_than_the_first(tmp_path):
     """)
     (error,) = read_errors(path)
     assert (error.line, error.column) == (5, 9) and "indented less" in error.message
+
+
+def test_a_file_both_in_the_directory_and_included_is_read_once(tmp_path):
+    write(tmp_path, "00-common.rules", SURGERY_RULE)
+    write(tmp_path, "10-main.rules", 'include "00-common.rules"\n')
+    write(tmp_path, "20-more.rules", 'include "00-common.rules"\n')
+    files = read_ok(tmp_path)
+    assert [r.id for r in files.rules] == ["00-common.rules:purpose"]

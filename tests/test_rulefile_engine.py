@@ -378,3 +378,43 @@ def test_invariants_of_records_on_wsj_trees():
                         if result.pruned.labels[p] in marks
                         and result.pruned.labels[result.pruned.children[p][0]] in marks]
     assert n_records > 200
+
+
+def test_run_without_trace_gives_the_same_result_and_no_firings():
+    rules = load_rules(DATA / "pipeline")
+    t = tree("(ROOT (S (VP (VB Fill) (NP (DT the) (NN tank)) (S (VP (TO to) (VP (VB boil)))))"
+             " (CC and) (VP (VB press) (NP (NP (DT the) (NN key)) (CC and) (NP (DT the) (NN lever)))) (. .)))")
+    traced, quiet = rules.run(t), rules.run(t, trace=False)
+    assert traced.fired and traced.skipped
+    assert (quiet.pruned, quiet.records) == (traced.pruned, traced.records)
+    assert quiet.fired == () and quiet.skipped == ()
+
+
+def test_example_with_two_trees_points_at_the_example(tmp_path):
+    with pytest.raises(SourceError) as info:
+        rules_from(tmp_path, """
+            stage extract
+            rule r:
+                match NP=n
+                emit  a(n)
+                example:
+                    tree (ROOT (NP x)) (ROOT (NP y))
+                    emits a(n="x")
+        """)
+    e = info.value
+    assert (e.line, e.column) == (6, 14) and "this is 2" in e.message
+    assert "tree (ROOT (NP x)) (ROOT (NP y))" in str(e)
+
+
+def test_positions_stay_right_when_pruned_words_repeat_elsewhere():
+    # A diff of the whole sentence before/after would put the first "the lid" at 5-6 (the
+    # pruned clause's copy); carrying positions through each edit keeps it at 1-2.
+    rules = load_rules(DATA / "pipeline")
+    t = tree("(ROOT (S (VP (VB Open) (NP (DT the) (NN lid))"
+             " (S (VP (TO to) (VP (VB clean) (NP (DT the) (NN lid))))))"
+             " (CC and) (VP (VB close) (NP (DT the) (NN lid))) (. .)))")
+    for trace in (True, False):
+        result = rules.run(t, trace=trace)
+        got = [(r.words("verb"), r.fields["object"].first_leaf, r.fields["object"].last_leaf)
+               for r in result.records]
+        assert got == [("Open", 1, 2), ("close", 9, 10)]

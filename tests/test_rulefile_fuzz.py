@@ -13,7 +13,10 @@ from manualplan.rules.engine import check_rules
 from manualplan.trees.tree import Tree
 
 DATA = Path(__file__).resolve().parent / "data" / "rules"
-VALID = (DATA / "pipeline" / "20-extract.rules").read_text(encoding="utf-8")
+# Surgery and emit rules in one file (the include dropped: the file is copied elsewhere).
+VALID = "\n".join((DATA / "pipeline" / name).read_text(encoding="utf-8")
+                  for name in ("10-prune.rules", "20-extract.rules")
+                  ).replace('include "lib/stages.rules"', "")
 WORK = Path(tempfile.mkdtemp(prefix="rulefile-fuzz-"))
 TREE = Tree.from_ptb("(ROOT (S (VP (VB Put) (NP (DT the) (NN cup)) (PP (IN on) (NP (NN tray))))))")
 
@@ -82,3 +85,11 @@ def mutations(draw) -> str:
 @given(mutations())
 def test_mutated_valid_file(text):
     check_text(text)
+
+
+def test_the_seed_of_the_mutations_is_a_valid_rule_file():
+    path = WORK / "seed.rules"
+    path.write_text(VALID, encoding="utf-8")
+    ruleset, errors = check_rules(path)
+    assert errors == [] and len(ruleset.rules) == 5
+    assert all(o.passed for o in ruleset.check_examples())

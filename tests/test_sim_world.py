@@ -137,6 +137,7 @@ def test_resolve_is_case_quote_and_unicode_insensitive():
     assert w.resolve(ObjectRef("KEY", ("\uff30\uff55\uff53\uff48",))).name == "Push key"  # fullwidth
     assert w.resolve(ObjectRef("lock/unlock key")).name == "Lock/Unlock key"   # all in the head
     assert name_tokens('the "K-Cup"  Assembly') == ("the", "kcup", "assembly")
+    assert w.resolve(ObjectRef("key", ("Pu\u200bsh",))).name == "Push key"   # zero-width space
 
 
 def test_a_modifier_the_element_lacks_is_not_ignored():
@@ -264,6 +265,29 @@ def test_manifest_errors_point_at_the_line(body, message, line):
     assert message in str(err.value)
     assert err.value.line == line, str(err.value)
     assert str(err.value).startswith(f"w.yaml:{line}:")
+
+
+def test_a_misspelt_frame_joint_or_body_is_caught_at_load_with_suggestions():
+    text = (ROOT / "worlds" / "test_press.yaml").read_text()
+    for good, bad, what in [("point: push_key_press_point", "point: push_key_press_pt", "frame"),
+                            ("joint: push_key_joint", "joint: push_joint", "joint"),
+                            ("body: push_key\n", "body: pushkey\n", "body")]:
+        assert good in text
+        with pytest.raises(SourceError) as err:
+            parse_world(text.replace(good, bad), Path("w.yaml"))
+        message = str(err.value)
+        assert f"model 'thermos_pot' has no {what}" in message
+        assert "push_key" in message.split("expected")[1]            # the close match
+        assert err.value.line == text.replace(good, bad).split("\n").index(
+            next(l for l in text.replace(good, bad).split("\n") if bad.strip() in l)) + 1
+
+
+def test_region_frames_are_checked_too():
+    text = (ROOT / "worlds" / "test_pick_place.yaml").read_text()
+    unused = text.replace("  elements:", "    spare:\n      frame: counter::tops\n"
+                          "      size: [0.1, 0.1, 0.1]\n  elements:")
+    with pytest.raises(SourceError, match="region 'spare': model 'counter' has no frame 'tops'"):
+        parse_world(unused, Path("w.yaml"))
 
 
 def test_press_threshold_must_be_a_positive_number():

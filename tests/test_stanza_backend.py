@@ -144,7 +144,7 @@ def stanza_dir(tmp_path_factory, wsj) -> Path:
             "--no_retag", "--save_dir", str(root / "en" / "constituency"), "--save_name", "tiny.pt",
             "--no_checkpoint", "--device", "cpu", "--hidden_size", "32", "--no_multistage",
             "--num_lstm_layers", "1", "--lattn_d_proj", "0",
-            "--train_batch_size", "20", "--epochs", "2", "--epoch_size", str(TRAIN_TREES),
+            "--train_batch_size", "20", "--epochs", "1", "--epoch_size", str(TRAIN_TREES),
             "--seed", "1234"])
     finally:
         parser_training.EvaluateParser = original
@@ -202,6 +202,15 @@ def test_parse_is_deterministic_and_reads_back_as_ptb(parser):
     first, second = parser.parse(tokens).tree, parser.parse(tokens).tree
     assert first == second
     assert Tree.from_ptb(first.to_ptb()) == first
+
+
+def test_parse_many_batches_to_the_same_trees(parser):
+    sentences = [s.split() for s in SENTENCES]
+    batched = parser.parse_many(sentences)
+    assert [o.tree for o in batched] == [parser.parse(tokens).tree for tokens in sentences]
+    assert parser.parse_many([]) == []
+    with pytest.raises(ManualplanError, match="empty sentence"):
+        parser.parse_many([["Open", "."], []])
 
 
 def test_tag_uses_the_tagger(parser, tagger):

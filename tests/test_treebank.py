@@ -97,6 +97,10 @@ def tree_problems(tree: Tree) -> list[str]:
         elif label in PHRASE_LABELS:
             if any(tree.is_leaf(k) for k in kids):
                 problems.append(f"phrase {label} has a bare word child (missing POS tag)")
+            if label == "NP" and any(
+                    a == "CD" and b == "CC" for a, b in zip(
+                        [labels[k] for k in kids], [labels[k] for k in kids[1:]])):
+                problems.append("coordinated numbers must be a QP: (NP (QP (CD 2) (CC or) (CD 3)) (NNS times))")
             if label == "VP":
                 stray = [labels[k] for k in kids if labels[k] in POS_TAGS and labels[k] not in VP_TAGS]
                 if stray:
@@ -110,6 +114,16 @@ def tree_problems(tree: Tree) -> list[str]:
                 if kid_labels[:2] == ["VB", "VP"] and tree.words(kids[0])[0].lower() not in VB_TAKING_VP:
                     problems.append(f"{tree.words(kids[0])[0]!r} tagged VB heads a VP complement: "
                                     "only auxiliaries do that (an adverb is (ADVP (RB ..)))")
+                if any(lab == "PP" and before == "NP" and tree.words(k)[0].lower() == "of"
+                       for k, before, lab in zip(kids[1:], kid_labels, kid_labels[1:])):
+                    problems.append("an of-PP attaches to the noun phrase before it, not to the VP")
+                if any(a == "CC" and b == "NP" and c == "VP"
+                       for a, b, c in zip(kid_labels, kid_labels[1:], kid_labels[2:])):
+                    problems.append("a conjoined clause with its own subject is an S: "
+                                    "(S (S ...) (CC and) (S (NP ...) (VP ...)))")
+                if any(a == "NP" and b == "CC" and c == "NP"
+                       for a, b, c in zip(kid_labels, kid_labels[1:], kid_labels[2:])):
+                    problems.append("coordinated objects are one NP: (NP (NP ...) (CC and) (NP ...))")
                 verbs = [i for i, lab in enumerate(kid_labels) if lab.startswith("VB")]
                 if len(verbs) > 1 and any(
                         lab in {"NP", "PP", "PRT", "S", "SBAR", "ADJP"} for lab in kid_labels[verbs[0]:verbs[-1]]):
@@ -282,6 +296,12 @@ def test_test_split_covers_construction(name, test_split, train):
     ("(ROOT (S (VP (VB Wipe) (NP (DT the) (NN seal)) (CC and) (VB dry) (NP (NNS walls))) (. .)))",
      "shared object"),
     ("(ROOT (S (VP (VB Slowly) (VP (VB pour) (NP (DT the) (NN water)))) (. .)))", "only auxiliaries"),
+    ("(ROOT (S (VP (VB Press) (NP (PRP it)) (NP (CD two) (CC or) (CD three) (NNS times))) (. .)))", "QP"),
+    ("(ROOT (S (VP (VB Stop) (NP (DT the) (NN flow)) (PP (IN of) (NP (NN steam)))) (. .)))", "of-PP"),
+    ("(ROOT (S (VP (VB Wash) (NP (DT the) (NN cup)) (CC and) (NP (DT the) (NN lid))) (. .)))", "one NP"),
+    ("(ROOT (S (NP (PRP It)) (VP (VBZ stops) (CC and) (NP (DT a) (NN light)) (VP (VBZ flashes))) (. .)))",
+     "own subject"),
+    ("(ROOT (S (VP (VB Dispose) (PP (IN of) (NP (PRP it))) (ADVP (RB properly))) (. .)))", None),
     ("(ROOT (S (VP (VB Never) (VP (VB touch) (NP (PRP it)))) (. .)))", "must be tagged RB"),
 ])
 def test_validator_catches(bad, expected):

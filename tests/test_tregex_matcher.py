@@ -147,3 +147,18 @@ def test_cli_errors_have_no_traceback(tmp_path, capsys):
     assert err.startswith("<pattern>:1:5: error:") and "^" in err
     assert main(["match", "NP", str(tmp_path / "missing.mrg")]) == 2
     assert "no such file" in capsys.readouterr().err
+
+
+def test_java_posix_classes_in_regexes():
+    t = Tree.from_ptb("(S (NP (NNP Bob)) (VP (VB ran)) (. .))")
+    assert labels(t, compile_pattern(r"/^\p{Punct}$/").matching_nodes(t)) == [".", "."]
+    assert labels(t, compile_pattern(r"/^\p{Lower}+$/").matching_nodes(t)) == ["ran"]
+
+
+def test_match_order_follows_tregex_iterators():
+    # Tregex walks $++ from the far end, and `..` visits the highest ancestor's right
+    # sisters first: the order Tsurgeon sees matches in.
+    t = Tree.from_ptb("(a (b (c 1) (d 2)) (e 3) (g 4))")
+    assert [t.labels[m.names["x"]] for m in compile_pattern("b $++ __=x").matches(t)] == ["g", "e"]
+    got = [t.labels[m.names["x"]] for m in compile_pattern("c .. /^[a-z]$/=x").matches(t)]
+    assert got == ["e", "g", "d"]

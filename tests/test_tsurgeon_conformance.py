@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
 import pytest
@@ -13,7 +12,7 @@ from manualplan.rules.matcher import compile_pattern
 from manualplan.rules.surgeon import apply_surgeries, compile_surgery, parse_operations
 from manualplan.trees.ptb import read_tree
 
-SHARED = Path(os.environ.get("MANUALPLAN_SHARED", Path(__file__).resolve().parents[1].parent / "shared"))
+SHARED = Path(__file__).resolve().parents[1].parent / "shared"
 CASES_PATH = SHARED / "conformance" / "tsurgeon_cases.jsonl"
 
 

@@ -16,7 +16,7 @@ directives:
 - add_weld:
     parent: counter::top_surface
     child: coffee_maker::body
-    X_PC: {translation: [0.0, -0.1, 0.0]}
+    X_PC: {translation: [-0.11, -0.1, 0.0]}
 - add_model:
     name: kcup
     file: package://manualplan/models/kcup.sdf
@@ -42,7 +42,7 @@ manualplan:
       size: [0.1, 0.12, 0.03]
     hot_water_tank:
       frame: coffee_maker::hot_water_tank
-      size: [0.14, 0.22, 0.2]
+      size: [0.14, 0.22, 0.24]
     counter_top:
       frame: counter::top_surface
       size: [0.56, 1.36, 0.03]

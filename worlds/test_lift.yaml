@@ -15,7 +15,7 @@ directives:
 - add_weld:
     parent: counter::top_surface
     child: coffee_maker::body
-    X_PC: {translation: [0.0, -0.1, 0.0]}
+    X_PC: {translation: [-0.11, -0.1, 0.0]}
 - add_model:
     name: kcup
     file: package://manualplan/models/kcup.sdf

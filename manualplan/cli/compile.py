@@ -23,12 +23,17 @@ def add_parser(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from manualplan.cli.parse import no_sentences_message
+    from manualplan.errors import ManualplanError
     from manualplan.plan.pipeline import compile_file
 
     options = {"resources_dir": args.stanza_dir} if args.parser == "stanza" and args.stanza_dir else {}
     outcome = compile_file(args.file, rules_dir=args.rules, parser_name=args.parser,
-                           use_cache=not args.no_cache, parser_options=options)
+                           use_cache=not args.no_cache, parser_options=options,
+                           trace=args.explain)
     plan = outcome.plan
+    if not plan.sentences:      # an empty plan from an empty file would look like success
+        raise ManualplanError(no_sentences_message(args.file, plan.title))
     if args.format == "json":
         text = json.dumps(plan.to_json(), indent=2, ensure_ascii=False) + "\n"
     elif args.format == "yaml":

@@ -50,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
     text = read_text(args.file)
     doc = (pretokenized if args.pretokenized else segment)(text, args.file)
     if not doc.sentences:
-        raise ManualplanError(_no_sentences(args.file, doc))
+        raise ManualplanError(no_sentences_message(args.file, doc.title))
 
     def warn(message: str) -> None:
         print(f"manualplan parse: warning: {message}", file=sys.stderr)
@@ -101,8 +101,9 @@ def _heading(sentence) -> str:
     return f"sentence {sentence.index}{step}: {text}"
 
 
-def _no_sentences(path: str, doc) -> str:
-    if doc.title:
-        return (f"no sentences in {path}: its only line, {doc.title!r}, reads as a title; "
+def no_sentences_message(path: str, title: str | None) -> str:
+    """Why a manual gave no sentences (compile says the same)."""
+    if title:
+        return (f"no sentences in {path}: its only line, {title!r}, reads as a title; "
                 "end it with '.' to parse it as a sentence")
-    return f"no sentences in {path}"
+    return f"no sentences in {path}: the file is empty or holds only blank lines"

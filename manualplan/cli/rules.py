@@ -27,6 +27,8 @@ def add_parser(subparsers) -> None:
     test.add_argument("paths", nargs="+", metavar="FILE",
                       help="a .rules file, or a directory of them")
     test.add_argument("-q", "--quiet", action="store_true", help="print failures only")
+    test.add_argument("-k", dest="select", metavar="TEXT",
+                      help="only rules whose id (file.rules:rule) contains TEXT")
     test.set_defaults(rules_run=run_test)
 
     trace = sub.add_parser("trace", help="show which rule fired on which subtree",
@@ -60,9 +62,13 @@ def run_check(args: argparse.Namespace) -> int:
 
 
 def run_test(args: argparse.Namespace) -> int:
+    from manualplan.errors import ManualplanError
     from manualplan.rules.engine import load_rules
     ruleset = load_rules(args.paths)
-    outcomes = ruleset.check_examples()
+    chosen = [r for r in ruleset.rules if not args.select or args.select in r.id]
+    if not chosen:
+        raise ManualplanError(f"no rule id contains {args.select!r}")
+    outcomes = [ruleset.check_example(r, ex) for r in chosen for ex in r.examples]
     failed = [o for o in outcomes if not o.passed]
     for o in outcomes:
         if o.passed and args.quiet:
@@ -71,7 +77,7 @@ def run_test(args: argparse.Namespace) -> int:
         print(head)
         if o.diff:
             print("\n".join("    " + line for line in o.diff.splitlines()))
-    untested = [r.id for r in ruleset.rules if not r.examples]
+    untested = [r.id for r in chosen if not r.examples]
     summary = f"{len(outcomes) - len(failed)} passed, {len(failed)} failed"
     if untested:
         summary += f"; {len(untested)} rule{'s' if len(untested) != 1 else ''} without examples: "
@@ -106,7 +112,20 @@ def _trace_lines(number: int, result) -> list[str]:
     lines = [f"tree {number}: {result.tree.to_ptb()}"]
     if not result.fired and not result.skipped:
         lines.append("  no rule fired")
-    for f in result.fired:
+    stages = list(dict.fromkeys([f.stage for f in result.fired] + [s.stage for s in result.skipped]))
+    for stage in stages:
+        lines.extend(_stage_lines([f for f in result.fired if f.stage == stage],
+                                  [s for s in result.skipped if s.stage == stage]))
+    lines.append(f"  result: {'nothing (pruned away)' if result.pruned is None else result.pruned.to_ptb()}")
+    for r in result.records:
+        fields = ", ".join(f"{k}={_field_text(v)}" for k, v in r.fields.items())
+        lines.append(f"  record: {r.type}({fields})  [{r.rule}]")
+    return lines
+
+
+def _stage_lines(fired, skipped) -> list[str]:
+    lines = []
+    for f in fired:
         lines.append(f"  {f.stage}: {f.rule} fired on {f.span.describe()}")
         if f.record is not None:
             lines.append(f"      on:     {f.before}")
@@ -114,12 +133,8 @@ def _trace_lines(number: int, result) -> list[str]:
         else:
             lines.append(f"      before: {f.before}")
             lines.append(f"      after:  {'nothing (the whole tree is pruned away)' if f.after is None else f.after}")
-    for s in result.skipped:
+    for s in skipped:
         lines.append(f"  {s.stage}: {s.rule} skipped {s.span.describe()}: {s.reason}")
-    lines.append(f"  result: {'nothing (pruned away)' if result.pruned is None else result.pruned.to_ptb()}")
-    for r in result.records:
-        fields = ", ".join(f"{k}={_field_text(v)}" for k, v in r.fields.items())
-        lines.append(f"  record: {r.type}({fields})  [{r.rule}]")
     return lines
 
 

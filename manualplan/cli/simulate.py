@@ -80,6 +80,9 @@ def run(args: argparse.Namespace) -> int:
     from manualplan.sim.world import load_world
 
     world = load_world(args.world)
+    from manualplan.sim.executor import check_plan
+
+    check_plan(world, plan)   # unknown objects are reported before the (slow) scene is built
     if args.record:
         record_to = Path(args.record)
         if not record_to.parent.exists():

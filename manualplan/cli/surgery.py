@@ -16,7 +16,7 @@ def add_parser(subparsers) -> None:
     parser = subparsers.add_parser(
         "surgery", help="edit PTB trees with a Tsurgeon script",
         description="Apply a Tsurgeon script (a Tregex pattern, a blank line, operations one per "
-                    "line, a blank line; repeated; %% starts a comment) to each tree of a file of "
+                    "line, a blank line; repeated; % starts a comment) to each tree of a file of "
                     "Penn Treebank trees, and print each result on one line ('null' for a tree "
                     "pruned away entirely).")
     parser.add_argument("script", help="Tsurgeon script file")

@@ -54,6 +54,7 @@ class StanzaModels:
     pretrain: Path | None = None
     forward_charlm: Path | None = None
     backward_charlm: Path | None = None
+    may_download: bool = False      # stanza's default directory: fetch missing files on load
 
     @property
     def pretagged(self) -> bool:
@@ -119,7 +120,7 @@ def locate_models(resources_dir: str | os.PathLike | None = None,
     if named and not directory.is_dir():
         raise ManualplanError(f"stanza model directory {directory} does not exist")
     if has_stanza_english(directory):
-        return StanzaModels(resources_dir=directory)
+        return StanzaModels(resources_dir=directory, may_download=may_download)
     bare = bare_models(directory)
     if bare is not None:
         return bare
@@ -130,7 +131,7 @@ def locate_models(resources_dir: str | os.PathLike | None = None,
             f"processors='{STANZA_PROCESSORS}')\", or leave out --stanza-dir / "
             "STANZA_RESOURCES_DIR to download into stanza's default directory on first use")
     download_english(directory)
-    return StanzaModels(resources_dir=directory)
+    return StanzaModels(resources_dir=directory, may_download=may_download)
 
 
 def _explicit_models(model: Path, pretrain_path, resources_dir) -> StanzaModels:
@@ -161,11 +162,20 @@ def model_identity(models: StanzaModels) -> str:
     """Names the model exactly enough for the parse cache: a new model file, a new key."""
     import stanza
     if models.constituency is None:
-        return f"stanza-{stanza.__version__}:{models.resources_dir}"
+        return f"stanza-{stanza.__version__}:en-{_default_package(models.resources_dir)}"
     with open(models.constituency, "rb") as f:
         head = f.read(1 << 20)
     digest = hashlib.sha1(head + str(models.constituency.stat().st_size).encode()).hexdigest()[:12]
     return f"stanza-{stanza.__version__}:{models.constituency.stem}:{digest}"
+
+
+def _default_package(resources_dir: Path) -> str:
+    """The English constituency package stanza's resources.json picks by default."""
+    try:
+        english = json.loads((resources_dir / "resources.json").read_text(encoding="utf-8"))[LANG]
+        return str(english["default_processors"]["constituency"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return "default"
 
 
 def stanza_to_nested(node) -> Nested:
@@ -243,10 +253,13 @@ class StanzaParser:
             raise ManualplanError(f"could not load the stanza model from {where}: {e}") from None
 
     def _build_pipeline(self, stanza):
-        common = dict(lang=LANG, download_method=None, logging_level="WARN", use_gpu=False)
+        common = dict(lang=LANG, use_gpu=False)
         if not self.models.pretagged:
+            from stanza.pipeline.core import DownloadMethod
+            download = DownloadMethod.REUSE_RESOURCES if self.models.may_download else None
             return stanza.Pipeline(dir=str(self.models.resources_dir), processors=STANZA_PROCESSORS,
-                                   tokenize_pretokenized=True, **common)
+                                   tokenize_pretokenized=True, download_method=download,
+                                   logging_level="WARN", **common)
         if self._tagger is None:
             self._tagger = _pcfg_tagger()
         # A bare model has no resources.json to go with it; stanza only needs one to exist.
@@ -257,9 +270,11 @@ class StanzaParser:
                  "constituency_pretrain_path": self.models.pretrain,
                  "constituency_forward_charlm_path": self.models.forward_charlm,
                  "constituency_backward_charlm_path": self.models.backward_charlm}
+        # logging_level ERROR: stanza warns that an empty resources.json knows no "en".
         return stanza.Pipeline(dir=self._scratch.name, resources_filepath=str(index),
                                processors="constituency", constituency_pretagged=True,
-                               allow_unknown_language=True,
+                               allow_unknown_language=True, download_method=None,
+                               logging_level="ERROR",
                                **{k: str(v) for k, v in paths.items() if v is not None}, **common)
 
     def tag(self, tokens: Sequence[str]) -> list[str]:
@@ -270,25 +285,37 @@ class StanzaParser:
         return [word.xpos for word in document.sentences[0].words]
 
     def parse(self, tokens: Sequence[str]) -> ParseOutcome:
-        tokens = list(tokens)
-        if not tokens:
+        return self.parse_many([tokens])[0]
+
+    def parse_many(self, sentences: Sequence[Sequence[str]]) -> list[ParseOutcome]:
+        """Several sentences in one stanza batch: much faster per sentence than `parse`."""
+        sentences = [list(tokens) for tokens in sentences]
+        if any(not tokens for tokens in sentences):
             raise ManualplanError("cannot parse an empty sentence")
-        stanza_tree = self._parse_one(tokens)
+        if not sentences:
+            return []
+        return [self._outcome(tokens, tree)
+                for tokens, tree in zip(sentences, self._parse_batch(sentences))]
+
+    @staticmethod
+    def _outcome(tokens: list[str], stanza_tree) -> ParseOutcome:
         nested = stanza_to_nested(stanza_tree)
         if count_leaves(nested) != len(tokens):
             raise ManualplanError(f"stanza returned {count_leaves(nested)} leaves for "
                                   f"{len(tokens)} tokens: {stanza_tree}")
         return ParseOutcome(Tree(rooted(with_leaves(nested, tokens))))
 
-    def _parse_one(self, tokens: list[str]):
+    def _parse_batch(self, sentences: list[list[str]]) -> list:
         if not self.models.pretagged:
-            document = self._pipeline([[_PLAIN_FORMS.get(t, t) for t in tokens]])
-            return document.sentences[0].constituency
+            document = self._pipeline([[_PLAIN_FORMS.get(t, t) for t in tokens] for tokens in sentences])
+            return [sentence.constituency for sentence in document.sentences]
         from stanza.models.common.doc import Document
-        tags = list(self._tagger(tokens))
-        if len(tags) != len(tokens):
-            raise ManualplanError(f"the tagger gave {len(tags)} tags for {len(tokens)} tokens")
-        words = [{"id": i, "text": word, "upos": tag, "xpos": tag}
-                 for i, (word, tag) in enumerate(zip(tokens, tags), 1)]
-        document = self._pipeline(Document([words]))
-        return document.sentences[0].constituency
+        batch = []
+        for tokens in sentences:
+            tags = list(self._tagger(tokens))
+            if len(tags) != len(tokens):
+                raise ManualplanError(f"the tagger gave {len(tags)} tags for {len(tokens)} tokens")
+            batch.append([{"id": i, "text": word, "upos": tag, "xpos": tag}
+                          for i, (word, tag) in enumerate(zip(tokens, tags), 1)])
+        document = self._pipeline(Document(batch))
+        return [sentence.constituency for sentence in document.sentences]

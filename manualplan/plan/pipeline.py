@@ -35,7 +35,8 @@ class CompileOutcome:
 
 
 def compile_text(text: str, source: str, *, rules, parser, cache=None,
-                 lexicon: VerbLexicon | None = None) -> CompileOutcome:
+                 lexicon: VerbLexicon | None = None, trace: bool = False) -> CompileOutcome:
+    """`trace` keeps, per sentence, which rule fired where (for --explain); it costs ~1.4×."""
     from manualplan.parse import parse_document
     from manualplan.text import segment
 
@@ -46,7 +47,7 @@ def compile_text(text: str, source: str, *, rules, parser, cache=None,
     traces: list[SentenceTrace] = []
     for item in parsed:
         sentence = item.sentence
-        result = rules.run(item.tree)
+        result = rules.run(item.tree, trace=trace)
         inputs.append(SentenceInput(
             index=sentence.index, text=sentence.text, span=sentence.span,
             token_spans=tuple(t.span for t in sentence.tokens), tree=item.tree,
@@ -59,7 +60,8 @@ def compile_text(text: str, source: str, *, rules, parser, cache=None,
 
 
 def compile_file(path: str | Path, *, rules_dir: str | Path | None = None, parser_name: str = "pcfg",
-                 use_cache: bool = True, parser_options: dict | None = None) -> CompileOutcome:
+                 use_cache: bool = True, parser_options: dict | None = None,
+                 trace: bool = False) -> CompileOutcome:
     """Compile a manual file with the shipped (or given) rules and the chosen parser."""
     from manualplan.io import read_text
     from manualplan.parse import ParseCache, get_parser
@@ -69,4 +71,4 @@ def compile_file(path: str | Path, *, rules_dir: str | Path | None = None, parse
     rules = load_rules(Path(rules_dir) if rules_dir else DEFAULT_RULES)
     parser = get_parser(parser_name, **(parser_options or {}))
     cache = ParseCache.default() if use_cache else None
-    return compile_text(text, str(path), rules=rules, parser=parser, cache=cache)
+    return compile_text(text, str(path), rules=rules, parser=parser, cache=cache, trace=trace)

@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 
 from manualplan.errors import ManualplanError
-from manualplan.trees.heads import head_children
+from manualplan.trees.heads import head_child
 from manualplan.trees.tree import Tree
 
 Candidates = Callable[[Tree, int], Iterable[int]]
@@ -65,8 +65,9 @@ def _previous_sister(t: Tree, n: int):
 
 
 def _right_sisters(t: Tree, n: int):
+    # Tregex walks these from the far end back towards n.
     p = t.parent[n]
-    return t.children[p][t.child_index[n] + 1:] if p >= 0 else _EMPTY
+    return t.children[p][:t.child_index[n]:-1] if p >= 0 else _EMPTY
 
 
 def _left_sisters(t: Tree, n: int):
@@ -106,13 +107,34 @@ def _immediately_preceding(t: Tree, n: int):
 
 
 def _following(t: Tree, n: int):
-    # Nodes after n's subtree in preorder are exactly those wholly to its right.
-    return range(t.end[n], len(t.labels))
+    # Tregex's order: the right sisters of the highest ancestor first (each subtree in
+    # preorder), then those of lower ones, n's own right sisters last.
+    end, parent, children, child_index = t.end, t.parent, t.children, t.child_index
+    levels = []
+    cur, p = n, parent[n]
+    while p >= 0:
+        levels.append(children[p][child_index[cur] + 1:])
+        cur, p = p, parent[p]
+    out: list[int] = []
+    for sisters in reversed(levels):
+        for s in sisters:
+            out.extend(range(s, end[s]))
+    return out
 
 
 def _preceding(t: Tree, n: int):
-    end = t.end
-    return [m for m in range(n) if end[m] <= n]
+    # Mirror of _following: the highest ancestor's left sisters first, nearest first.
+    end, parent, children, child_index = t.end, t.parent, t.children, t.child_index
+    levels = []
+    cur, p = n, parent[n]
+    while p >= 0:
+        levels.append(children[p][:child_index[cur]])
+        cur, p = p, parent[p]
+    out: list[int] = []
+    for sisters in reversed(levels):
+        for s in reversed(sisters):
+            out.extend(range(s, end[s]))
+    return out
 
 
 def _first_child(t: Tree, n: int):
@@ -215,27 +237,26 @@ def _leaves_under(t: Tree, n: int):
 
 
 def _head(t: Tree, n: int):
-    h = head_children(t)[n]
+    h = head_child(t, n)
     return (h,) if h >= 0 else _EMPTY
 
 
 def _headed_parent(t: Tree, n: int):
     p = t.parent[n]
-    return (p,) if p >= 0 and head_children(t)[p] == n else _EMPTY
+    return (p,) if p >= 0 and head_child(t, p) == n else _EMPTY
 
 
 def _head_chain_down(t: Tree, n: int):
-    heads = head_children(t)
-    h = heads[n]
+    h = head_child(t, n)
     while h >= 0:
         yield h
-        h = heads[h]
+        h = head_child(t, h)
 
 
 def _head_chain_up(t: Tree, n: int):
-    heads, parent = head_children(t), t.parent
+    parent = t.parent
     p = parent[n]
-    while p >= 0 and heads[p] == n:
+    while p >= 0 and head_child(t, p) == n:
         yield p
         n, p = p, parent[p]
 

@@ -5,6 +5,9 @@ match the tree that all surgery left (`RuleResult.pruned`) and turn matches into
 records. In an emit stage, a rule's `claims` make it win over later rules: once a
 rule has emitted for a node it claims, later rules of the stage skip matches that
 would claim the same node.
+
+Surgery builds new trees, so each word's position in the input sentence is carried
+through every application (`_carry_positions`): records point at input tokens.
 """
 
 from __future__ import annotations
@@ -16,8 +19,8 @@ from pathlib import Path
 from typing import Any
 
 from manualplan.errors import ManualplanError, SourceError
-from manualplan.rules.records import (Firing, NodeSpan, Record, RuleResult, Skip, format_record,
-                                      leaf_positions, node_span)
+from manualplan.rules.records import (NO_POSITION, Firing, NodeSpan, Record, RuleResult, Skip,
+                                      align_words, format_record, node_span)
 from manualplan.rules.rulefile import (ExampleSpec, RuleFiles, RuleSpec, TextValue, Where,
                                        raise_all, read_rule_files)
 from manualplan.trees.tree import Tree
@@ -84,28 +87,31 @@ class RuleSet:
         return f"<RuleSet {len(self.rules)} rules in {len(self.stages)} stages>"
 
     # -- running ------------------------------------------------------------------------
-    def run(self, tree: Tree) -> RuleResult:
-        fired: list[Firing] = []
+    def run(self, tree: Tree, *, trace: bool = True) -> RuleResult:
+        """All stages on `tree`. `trace=False` leaves `fired` and `skipped` empty, which
+        makes surgery about twice as fast (a pipeline that shows no trace can use it)."""
+        fired: list[Firing] | None = [] if trace else None
         current: Tree | None = tree
+        positions = tuple(range(len(tree.leaf_nodes)))
         for stage in self.stages:
             if stage.kind != "surgery":
                 continue
             for rule in stage.rules:
                 if current is None:
                     break
-                current = _apply_surgery(stage.name, rule, tree, current, fired)
+                current, positions = _apply_surgery(stage.name, rule, current, positions,
+                                                    fired)
         keyed: list[tuple[tuple[int, int, int, int], Record]] = []
         skipped: list[Skip] = []
         if current is not None:
-            positions = leaf_positions(tree, current)
             spans: dict[int, NodeSpan] = {}
             for stage in self.stages:
                 if stage.kind == "emit":
                     _run_emit_stage(stage, current, positions, spans, keyed, fired, skipped,
                                     self.texts)
         keyed.sort(key=lambda kr: kr[0])
-        return RuleResult(tree, current, tuple(r for _, r in keyed), tuple(fired),
-                          tuple(skipped))
+        return RuleResult(tree, current, tuple(r for _, r in keyed), tuple(fired or ()),
+                          tuple(skipped) if trace else ())
 
     # -- examples -----------------------------------------------------------------------
     def examples(self) -> Iterator[tuple[Rule, Example]]:
@@ -146,17 +152,38 @@ class RuleSet:
 
 # -- surgery ------------------------------------------------------------------------------
 
-def _apply_surgery(stage: str, rule: Rule, original: Tree, current: Tree,
-                   fired: list[Firing]) -> Tree | None:
+def _apply_surgery(stage: str, rule: Rule, current: Tree, positions: tuple[int, ...],
+                   fired: list[Firing] | None) -> tuple[Tree | None, tuple[int, ...]]:
+    """Apply one surgery rule; also carry each word's input position through its edits."""
+    state = {"positions": positions}
+
     def on_apply(before: Tree, match, after: Tree | None) -> None:
-        span = node_span(before, match.node, leaf_positions(original, before))
+        before_positions = state["positions"]
         if after is None:
-            fired.append(Firing(stage, rule.id, span, before.to_ptb(match.node), None))
+            if fired is not None:
+                span = node_span(before, match.node, before_positions)
+                fired.append(Firing(stage, rule.id, span, before.to_ptb(match.node), None))
             return
         region = _changed_region(before, after, match.node)
-        fired.append(Firing(stage, rule.id, span, before.to_ptb(region), after.to_ptb(region)))
+        state["positions"] = _carry_positions(before, after, region, before_positions)
+        if fired is not None:
+            span = node_span(before, match.node, before_positions)
+            fired.append(Firing(stage, rule.id, span, before.to_ptb(region),
+                                after.to_ptb(region)))
 
-    return rule.surgery.apply(current, on_apply).tree
+    result = rule.surgery.apply(current, on_apply)
+    return result.tree, state["positions"]
+
+
+def _carry_positions(before: Tree, after: Tree, region: int,
+                     positions: tuple[int, ...]) -> tuple[int, ...]:
+    """`after`'s word positions: outside the changed region words are unchanged, inside it
+    they are aligned with the region's words before (so a repeated word elsewhere in the
+    sentence cannot be mistaken for one that surgery kept)."""
+    lo, hi = before.leaf_lo[region], before.leaf_hi[region]
+    inside = align_words(before.words(region), after.words(region))
+    carried = tuple(NO_POSITION if p == NO_POSITION else positions[lo + p] for p in inside)
+    return positions[:lo] + carried + positions[hi + 1:]
 
 
 def _changed_region(before: Tree, after: Tree, node: int) -> int:
@@ -182,7 +209,8 @@ def _changed_region(before: Tree, after: Tree, node: int) -> int:
 def _run_emit_stage(stage: Stage, tree: Tree, positions: tuple[int, ...],
                     spans: dict[int, NodeSpan],
                     keyed: list[tuple[tuple[int, int, int, int], Record]],
-                    fired: list[Firing], skipped: list[Skip], texts: dict[str, str]) -> None:
+                    fired: list[Firing] | None, skipped: list[Skip],
+                    texts: dict[str, str]) -> None:
     def span_of(node: int) -> NodeSpan:
         span = spans.get(node)
         if span is None:
@@ -200,7 +228,7 @@ def _run_emit_stage(stage: Stage, tree: Tree, positions: tuple[int, ...],
             blocked = next((n for n in claim_nodes if n in claimed), None)
             if blocked is not None:
                 skipped.append(Skip(stage.name, rule.id, span_of(match.node),
-                                    f"{tree.labels[blocked]} node {blocked} is claimed by "
+                                    f"{span_of(blocked).describe()} is claimed by "
                                     f"{claimed[blocked]}"))
                 continue
             for emit_index, emit in enumerate(rule.spec.emits):
@@ -228,8 +256,9 @@ def _run_emit_stage(stage: Stage, tree: Tree, positions: tuple[int, ...],
                 anchor = span_of(match.node)
                 record = Record(emit.type, rule.id, stage.name, anchor, fields)
                 keyed.append(((anchor.first_leaf, rule.order, sequence, emit_index), record))
-                fired.append(Firing(stage.name, rule.id, anchor, anchor.ptb, record.describe(),
-                                    record))
+                if fired is not None:
+                    fired.append(Firing(stage.name, rule.id, anchor, anchor.ptb,
+                                        record.describe(), record))
             for n in claim_nodes:
                 claims_now.setdefault(n, rule.id)
         for n, by in claims_now.items():
@@ -302,10 +331,15 @@ def surely_bound(ast) -> frozenset[str]:
 
 
 def _read_tree_at(value: TextValue) -> Tree:
-    from manualplan.trees.ptb import read_tree
+    from manualplan.trees.ptb import read_trees
     w = value.where
     # Padding puts the tree's text at its place in the file: errors get file positions.
-    return read_tree("\n" * (w.line - 1) + " " * (w.column - 1) + value.text, w.source)
+    trees = read_trees("\n" * (w.line - 1) + " " * (w.column - 1) + value.text, w.source)
+    if len(trees) != 1:
+        raise SourceError(f"an example tree is one tree in brackets; this is {len(trees)}",
+                          source=w.source, line=w.line, column=w.column,
+                          expected="one tree: (ROOT ...)")
+    return trees[0]
 
 
 def _compile_rule(spec: RuleSpec, order: int, texts: dict[str, str],

@@ -14,6 +14,7 @@ generators over a shared binding table, undone on backtracking.
 from __future__ import annotations
 
 import re
+from bisect import bisect_left
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 
@@ -227,6 +228,25 @@ def _compile_related(c: RelatedTo, ctx: "_Context") -> _Compiled:
 
     if not target.pure:
         return _Compiled(gen)
+    exact = _bare_exact_labels(c.target)
+    if exact is not None and r.chain is None and r.index is None and r.op in ("<<", ".."):
+        # Targets form a preorder range here (descendants; everything after the subtree):
+        # count them in the label index by bisection instead of visiting each node.
+        span = ((lambda t, n: (n + 1, t.end[n])) if r.op == "<<"
+                else (lambda t, n: (t.end[n], len(t.labels))))
+
+        def count(t, n):
+            lo, hi = span(t, n)
+            if lo >= hi:
+                return 0
+            total = 0
+            index = t.label_index()
+            for lab in exact:
+                nodes = index.get(lab)
+                if nodes:
+                    total += bisect_left(nodes, hi) - bisect_left(nodes, lo)
+            return total
+        return _Compiled(gen, count, lambda t, n: count(t, n) > 0)
     table = target.labels_ok
     if table is not None:
         # The hot case (`< NN`, `$+ /^JJ/`): count targets by label, no calls per node.
@@ -259,6 +279,15 @@ def _compile_related(c: RelatedTo, ctx: "_Context") -> _Compiled:
                 return True
         return False
     return _Compiled(gen, count, exists)
+
+
+def _bare_exact_labels(node: NodePattern) -> tuple[str, ...] | None:
+    """The labels of a bare `NP` / `NN|NNS` target (no relations, names, `!` or `@`)."""
+    d = node.description
+    if (node.condition is None and d.label is not None and d.label.kind == "exact"
+            and not d.negated and not d.basic_category and d.name is None and not d.variables):
+        return d.label.alternatives
+    return None
 
 
 def _compile_and(parts: list[_Compiled]) -> _Compiled:

@@ -238,6 +238,28 @@ def pattern_from_lark(tree: LarkTree, text: str = "", source: str = "<pattern>",
     return _Builder(_Source(text, source, origin)).build(tree)
 
 
+# Java's POSIX classes, which Tregex patterns written for Stanford's tools use.
+_JAVA_CLASSES = {
+    "Lower": "a-z", "Upper": "A-Z", "Alpha": "a-zA-Z", "Digit": "0-9", "Alnum": "a-zA-Z0-9",
+    "Punct": r"!-/:-@\[-`{-~", "Space": r" \t\n\x0b\f\r", "XDigit": "0-9a-fA-F",
+    "L": r"^\W\d_", "IsAlphabetic": r"^\W\d_", "IsLetter": r"^\W\d_",
+}
+_JAVA_CLASS = re.compile(r"\\([pP])\{(\w+)\}")
+
+
+def java_regex_to_python(body: str) -> str:
+    """Translate the bits of Java regex syntax Python's `re` lacks (\\p{Upper} and kin)."""
+    def replace(m: re.Match) -> str:
+        chars = _JAVA_CLASSES.get(m.group(2))
+        if chars is None:
+            return m.group(0)  # left for re.compile to reject with its message
+        negate = m.group(1) == "P"
+        if chars.startswith("^"):  # already a negated set
+            return f"[{chars[1:]}]" if negate else f"[{chars}]"
+        return f"[^{chars}]" if negate else f"[{chars}]"
+    return _JAVA_CLASS.sub(replace, body) if "\\p" in body or "\\P" in body else body
+
+
 # -- lark tree -> AST -------------------------------------------------------------------
 
 def _split_alternatives(ident: str) -> tuple[str, ...]:
@@ -331,7 +353,7 @@ class _Builder:
         if tok.type == "TX_ROOT_NODE":
             return Label("root", text)
         if tok.type == "TX_REGEX":
-            body = text[1:-1]
+            body = java_regex_to_python(text[1:-1])
             try:
                 re.compile(body)
             except re.error as e:

@@ -137,19 +137,23 @@ class RuleResult:
 
 
 def leaf_positions(original: Tree, edited: Tree) -> tuple[int, ...]:
-    """For each leaf of `edited`, its position among `original`'s leaves (NO_POSITION if new).
-
-    Surgery works on nested values, so leaf identity is not carried through it; prune,
-    delete, excise and relabel keep the surviving words in order, which an alignment of
-    the two word sequences recovers exactly.
-    """
+    """For each leaf of `edited`, its position among `original`'s leaves (NO_POSITION if new)."""
     if edited is original or edited == original:
         return tuple(range(len(original.leaf_nodes)))
+    return align_words(original.words(), edited.words())
+
+
+def align_words(before: Sequence[str], after: Sequence[str]) -> tuple[int, ...]:
+    """For each word of `after`, the index of the same word in `before` (NO_POSITION if new).
+
+    Surgery works on nested values, so word identity is not carried through it; prune,
+    delete, excise and relabel keep the surviving words in order, which an alignment of
+    the two sequences recovers (the engine aligns only the changed subtree, so repeated
+    words elsewhere in the sentence cannot be confused).
+    """
     import difflib
-    a = [original.labels[n] for n in original.leaf_nodes]
-    b = [edited.labels[n] for n in edited.leaf_nodes]
-    positions = [NO_POSITION] * len(b)
-    matcher = difflib.SequenceMatcher(None, a, b, autojunk=False)
+    positions = [NO_POSITION] * len(after)
+    matcher = difflib.SequenceMatcher(None, list(before), list(after), autojunk=False)
     for block in matcher.get_matching_blocks():
         for k in range(block.size):
             positions[block.b + k] = block.a + k

@@ -1,9 +1,10 @@
 """Reading `.rules` files into rule specs: syntax, includes, stages, and every check that
 does not need to run a pattern.
 
-The grammar is the "Rule files" section of grammar.lark. A file is cut into top-level
-chunks (an item starting in column 0 plus its indented body) and each chunk is parsed
-on its own, so one syntax error does not hide the errors after it. Patterns, operations
+The grammar is the "Rule files" section of grammar.lark. A file is parsed in one go;
+if that fails, it is cut into top-level chunks (an item starting in the first column plus
+its indented body) parsed one by one, so one syntax error does not hide the errors after
+it. Patterns, operations
 and example trees stay raw text (`TextValue`) with their position in the file; the
 engine hands them to the matcher, the surgeon and the PTB reader with that origin.
 """
@@ -316,10 +317,22 @@ class _Positioned:
 
 def parse_rule_text(text: str, source: str = "<string>") -> tuple[list[_Positioned], list[SourceError]]:
     """The parse tree of each top-level item of a rule file, and each item's syntax error."""
+    chunks = list(_chunks(text))
+    if len(chunks) > 1:
+        # Most files are correct: one parse of everything; item by item only to find errors.
+        first_line = chunks[0][0]
+        whole = [(first_line, "".join(chunk for _, chunk in chunks))]
+        items, errors = _parse_chunks(whole, text, source)
+        if not errors:
+            return items, errors
+    return _parse_chunks(chunks, text, source)
+
+
+def _parse_chunks(chunks: list[tuple[int, str]], text: str,
+                  source: str) -> tuple[list[_Positioned], list[SourceError]]:
     items: list[_Positioned] = []
     errors: list[SourceError] = []
     parser = _parser()
-    chunks = list(_chunks(text))
     for number, (first_line, chunk) in enumerate(chunks, 1):
         # Newlines in front keep Lark's line numbers those of the file.
         padded = "\n" * first_line + chunk + "\n"
@@ -328,8 +341,7 @@ def parse_rule_text(text: str, source: str = "<string>") -> tuple[list[_Position
         except (UnexpectedInput, _BadDedent) as e:
             errors.append(_syntax_error(e, text, source, number == len(chunks)))
             continue
-        for item in tree.children:
-            items.append(_Positioned(item, padded))
+        items.extend(_Positioned(item, padded) for item in tree.children)
     return items, errors
 
 

@@ -162,7 +162,9 @@ def _listing(names: Iterable[str], what: str) -> str:
 
 
 def _unknown(ref: NodeName, known: Iterable[str], surgery: str, verb: str) -> ManualplanError:
-    return _located(ref.where, f"{surgery}: {verb} the node '{ref.name}', which the pattern "
+    # repr() for names holding invisible characters (a zero-width space looks like nothing).
+    shown = f"'{ref.name}'" if ref.name.isprintable() else repr(ref.name)
+    return _located(ref.where, f"{surgery}: {verb} the node {shown}, which the pattern "
                                f"does not name ({_listing(known, 'names')})")
 
 

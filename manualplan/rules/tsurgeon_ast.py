@@ -282,8 +282,10 @@ def defined_names(op: Operation) -> tuple[str, ...]:
 
 @lru_cache(maxsize=1)
 def _parser() -> Lark:
+    # cache=True keeps the LALR tables in the temp directory, keyed by the grammar's hash
+    # (as rulefile.py does): a few ms to start instead of ~150 ms.
     return Lark(GRAMMAR_PATH.read_text(encoding="utf-8"), parser="lalr", lexer="contextual",
-                start="tsurgeon_root")
+                start="tsurgeon_root", cache=True)
 
 
 _OPERATION_WORDS = ("an operation (delete, prune, excise, relabel, insert, move, moveprune, "
@@ -402,8 +404,8 @@ class _Builder:
     def first_where(self, t: LarkTree) -> Where:
         # The keyword is filtered out of the parse tree: point at the first thing after it,
         # then step back to the keyword at the start of the operation.
-        tokens = list(t.scan_values(lambda v: isinstance(v, Token)))
-        offset = tokens[0].start_pos if tokens else 0
+        offset = min((tok.start_pos for tok in t.scan_values(lambda v: isinstance(v, Token))),
+                     default=0)
         text = self.src.text
         start = offset
         while start > 0 and text[start - 1] in " \t\r\n":

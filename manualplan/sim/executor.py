@@ -53,6 +53,18 @@ class RegionInWorld:
         return self.X_WF.multiply(np.asarray(self.region.center, float))
 
 
+def check_plan(world: World, plan: Plan) -> None:
+    """Resolve every object and location the plan's runnable steps name, before anything
+    moves: an unknown name is the plan's error (UnknownObjectError lists the candidates)."""
+    for step in plan.steps:
+        if step.kind in NO_PRIMITIVE:
+            continue
+        if step.object is not None:
+            world.resolve(step.object)
+        if step.location is not None and step.kind in (ActionKind.PLACE, ActionKind.INSERT):
+            world.resolve_location(step.location)
+
+
 class Executor:
     """Runs plans in one world; the station is built once and keeps its state across steps."""
 
@@ -83,19 +95,8 @@ class Executor:
         return RegionInWorld(region, self.station.frame_pose(self.frame(region.frame)))
 
     # --- the run -----------------------------------------------------------------------
-    def check(self, plan: Plan) -> None:
-        """Resolve every object and location the plan's runnable steps name, before moving:
-        an unknown name is the plan's error (UnknownObjectError lists the candidates)."""
-        for step in plan.steps:
-            if step.kind in NO_PRIMITIVE:
-                continue
-            if step.object is not None:
-                self.world.resolve(step.object)
-            if step.location is not None and step.kind in (ActionKind.PLACE, ActionKind.INSERT):
-                self.world.resolve_location(step.location)
-
     def run(self, plan: Plan, on_step: Callable[[StepReport], None] | None = None) -> Report:
-        self.check(plan)
+        check_plan(self.world, plan)
         reports: list[StepReport] = []
         failed = False
         for step in plan.steps:

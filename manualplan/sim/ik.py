@@ -33,6 +33,7 @@ class PoseTarget:
     approach_tolerance: float = 0.05                           # rad
     fingers_perpendicular_to: tuple[float, float, float] | None = None   # tool y ⟂ this
     position_tolerance: float = 0.004                          # m, per axis
+    tool_point: tuple[float, float, float] = (0.0, 0.0, 0.0)   # the point (tool frame) placed
 
 
 READABLE_CONSTRAINTS = (("PositionConstraint", "the position is out of reach"),
@@ -117,6 +118,12 @@ class IkSolver:
             q = seed_q.copy()
             q[self.base_starts] = (anchor[0] - c * forward + s * side,
                                    anchor[1] - s * forward - c * side, heading)
+            # Out of the arm's reach even ignoring collisions (2-8 ms): skip the full solve.
+            reachable, quick_q, _ = self._solve_once(targets[0], q, q, min_distance=False)
+            if not reachable:
+                result = IkResult(False, quick_q, 0.0, 1,
+                                  "the position or orientation is out of reach")
+                continue
             for k, target in enumerate(targets):
                 result = self.solve(target, q, touching=touching, attempts=3)
                 if not result.ok:
@@ -188,8 +195,8 @@ class IkSolver:
             return seed_value - UNBOUNDED_SPAN, seed_value + UNBOUNDED_SPAN
         return lo, hi
 
-    def _solve_once(self, target: PoseTarget, seed_q: np.ndarray,
-                    initial_q: np.ndarray) -> tuple[bool, np.ndarray, str]:
+    def _solve_once(self, target: PoseTarget, seed_q: np.ndarray, initial_q: np.ndarray,
+                    min_distance: bool = True) -> tuple[bool, np.ndarray, str]:
         from pydrake.multibody.inverse_kinematics import InverseKinematics
         from pydrake.solvers import Solve
 
@@ -215,7 +222,8 @@ class IkSolver:
         world = plant.world_frame()
         tol = target.position_tolerance
         p = np.asarray(target.position, dtype=float)
-        ik.AddPositionConstraint(station.tool_frame, np.zeros(3), world, p - tol, p + tol)
+        ik.AddPositionConstraint(station.tool_frame, np.asarray(target.tool_point, float), world,
+                                 p - tol, p + tol)
         if target.approach is not None:
             ik.AddAngleBetweenVectorsConstraint(world, np.asarray(target.approach, float),
                                                 station.tool_frame, np.array([1.0, 0, 0]),
@@ -226,7 +234,7 @@ class IkSolver:
                 world, np.asarray(target.fingers_perpendicular_to, float),
                 station.tool_frame, np.array([0, 1.0, 0]),
                 half - target.approach_tolerance, half + target.approach_tolerance)
-        if self.min_distance > 0:
+        if min_distance and self.min_distance > 0:
             ik.AddMinimumDistanceLowerBoundConstraint(self.min_distance, 0.02)
         prog.SetInitialGuess(q, np.clip(initial_q, lower, upper))
         result = Solve(prog)
@@ -236,7 +244,9 @@ class IkSolver:
         failed = result.GetInfeasibleConstraintNames(prog)
         return False, solution, describe_infeasible(failed) or str(result.get_solution_result())
 
-    def tool_position(self, q: np.ndarray) -> np.ndarray:
+    def tool_position(self, q: np.ndarray, tool_point=(0.0, 0.0, 0.0)) -> np.ndarray:
+        """World position of `tool_point` (tool frame) at positions `q`."""
         plant = self.station.plant
         plant.SetPositions(self.plant_context, q)
-        return self.station.tool_frame.CalcPoseInWorld(self.plant_context).translation()
+        X = self.station.tool_frame.CalcPoseInWorld(self.plant_context)
+        return X.multiply(np.asarray(tool_point, float))

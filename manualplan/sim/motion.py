@@ -100,7 +100,7 @@ def _checked(ctx: MotionContext, frame: Keyframe, target: PoseTarget, result) ->
     ctx.ik_times.append(result.solve_time)
     if result.ok:
         return result.q
-    reached = ctx.ik.tool_position(result.q)
+    reached = ctx.ik.tool_position(result.q, target.tool_point)
     raise MotionError(frame.name, result.message, {
         "target": [round(float(v), 4) for v in target.position],
         "closest_reached": [round(float(v), 4) for v in reached],
@@ -118,7 +118,7 @@ def _placed(ctx: MotionContext, frame: Keyframe, q_full: np.ndarray) -> np.ndarr
 
 
 def _straight_line(ctx: MotionContext, frame: Keyframe, q_full: np.ndarray) -> list[np.ndarray]:
-    start = ctx.ik.tool_position(q_full)
+    start = ctx.ik.tool_position(q_full, frame.target.tool_point)
     goal = np.asarray(frame.target.position, float)
     steps = max(1, int(np.ceil(np.linalg.norm(goal - start) / STRAIGHT_STEP)))
     solved, q = [], q_full

@@ -53,7 +53,7 @@ DEFAULT_GAINS = {
     "torso": PdGains(20000.0, 2000.0),
     "arm": PdGains(400.0, 40.0),
     "wrist": PdGains(100.0, 10.0),
-    "gripper": PdGains(8.0, 0.4),
+    "gripper": PdGains(25.0, 1.0),
     "head": PdGains(50.0, 5.0),
 }
 

@@ -25,9 +25,10 @@ import math
 import re
 import unicodedata
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, lru_cache
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Iterable
+from xml.etree import ElementTree
 
 import yaml
 
@@ -290,6 +291,7 @@ def name_tokens(text: str) -> tuple[str, ...]:
     """Lowercase words of a name: quotes dropped, '/' separates words, '-' joins them
     ("K-Cup" → "kcup", '"Lock/Unlock" key' → lock unlock key)."""
     text = unicodedata.normalize("NFKC", text).casefold()
+    text = "".join(c for c in text if unicodedata.category(c) != "Cf")   # zero-width marks
     text = re.sub(r"[\"'‘’“”«»`]", "", text)
     text = re.sub(r"(?<=\w)[-‐‑–](?=\w)", "", text)
     words = re.split(r"[\s/]+", text)
@@ -379,6 +381,7 @@ class _Source:
     def __init__(self, path: Path, text: str):
         self.path = path
         self.text = text
+        self.ref_nodes: dict[Ref, yaml.Node] = {}     # where each reference was written
 
     def error(self, node: yaml.Node, message: str, expected: str | None = None) -> SourceError:
         mark = node.start_mark
@@ -451,8 +454,11 @@ def _ref(src: _Source, node: yaml.Node, model: str, what: str, models: tuple[str
         if scope not in models and scope != "world":
             raise src.error(node, f"{what} {text!r}: no model {scope!r} in the directives",
                             expected="one of " + ", ".join(models))
-        return Ref(scope, name)
-    return Ref(model, text)
+        ref = Ref(scope, name)
+    else:
+        ref = Ref(model, text)
+    src.ref_nodes.setdefault(ref, node)
+    return ref
 
 
 def _grasp(src, node, model, models, what) -> Grasp:
@@ -590,29 +596,80 @@ def _element(src: _Source, node, models, regions: dict[str, Region]) -> Element:
         region=region, places=tuple(places.items()))
 
 
-def _directive_models(src: _Source, node: yaml.Node) -> tuple[str, ...]:
-    """The add_model names, checking that the directives are a list of one-key mappings and
-    that every `package://manualplan/` file exists."""
+@dataclass(frozen=True)
+class _DirectiveModels:
+    names: tuple[str, ...]                           # add_model names, in order
+    known: dict[str, dict[str, frozenset[str]]]      # model → body|joint|frame → names, for
+                                                     # the project's own SDFormat files
+
+
+@lru_cache(maxsize=None)
+def sdf_names(path: Path) -> dict[str, frozenset[str]]:
+    """Link, joint and frame names of an SDFormat file's model (links are frames too)."""
+    try:
+        model = ElementTree.parse(path).getroot().find("model")
+    except ElementTree.ParseError as e:
+        raise ManualplanError(f"{path}: not valid SDFormat XML: {e}") from None
+    if model is None:
+        raise ManualplanError(f"{path}: no <model> in this SDFormat file")
+    names = {tag: frozenset(e.get("name", "") for e in model.findall(tag))
+             for tag in ("link", "joint", "frame")}
+    return {"body": names["link"], "joint": names["joint"],
+            "frame": names["link"] | names["frame"] | {"__model__"}}
+
+
+def _directive_models(src: _Source, node: yaml.Node) -> _DirectiveModels:
+    """The add_model names (and, for the project's own model files, the names inside them),
+    checking that the directives are a list of one-key mappings and that every
+    `package://manualplan/` file exists."""
     names: list[str] = []
+    known: dict[str, dict[str, frozenset[str]]] = {}
+    added_frames: list[tuple[str, str]] = []
     for item in src.sequence(node, "directives"):
         if not isinstance(item, yaml.MappingNode) or len(item.value) != 1:
             raise src.error(item, "each directive must be a mapping with one key "
                             "(add_model, add_weld, add_frame, …)")
         key, body = item.value[0]
+        fields = {k.value: v for k, v in body.value} if isinstance(body, yaml.MappingNode) else {}
+        if key.value == "add_frame" and "name" in fields:
+            scope, _, frame = src.string(fields["name"], "add_frame name").rpartition("::")
+            added_frames.append((scope, frame))
         if key.value != "add_model":
             continue
-        fields = {k.value: v for k, v in body.value} if isinstance(body, yaml.MappingNode) else {}
         if "name" not in fields or "file" not in fields:
             raise src.error(item, "add_model needs a name and a file")
         url = src.string(fields["file"], "add_model file")
-        prefix = f"package://{PACKAGE_NAME}/"
-        if url.startswith(prefix) and not (REPO_ROOT / url[len(prefix):]).is_file():
-            raise src.error(fields["file"], f"no such model file: {url}")
         name = src.string(fields["name"], "add_model name")
         if name in names:
             raise src.error(fields["name"], f"model name {name!r} is used twice")
         names.append(name)
-    return tuple(names)
+        prefix = f"package://{PACKAGE_NAME}/"
+        if url.startswith(prefix):
+            file = REPO_ROOT / url[len(prefix):]
+            if not file.is_file():
+                raise src.error(fields["file"], f"no such model file: {url}")
+            if file.suffix == ".sdf":
+                known[name] = dict(sdf_names(file))
+    for scope, frame in added_frames:
+        if scope in known:
+            known[scope]["frame"] = known[scope]["frame"] | {frame}
+    return _DirectiveModels(tuple(names), known)
+
+
+def _check_references(src: _Source, elements: list[Element], regions: Iterable[Region],
+                      known: dict[str, dict[str, frozenset[str]]]) -> None:
+    """Every body, joint and frame the manifest names exists in its model's file (for the
+    project's own models; others are checked when the world is loaded into a plant)."""
+    uses = [(f"element {e.name!r}", what, ref) for e in elements for what, ref in e.references()]
+    uses += [(f"region {r.name!r}", "frame", r.frame) for r in regions]
+    for owner, what, ref in uses:
+        names = known.get(ref.model, {}).get(what)
+        if names is None or ref.name in names:
+            continue
+        close = difflib.get_close_matches(ref.name, sorted(names), n=4, cutoff=0.4)
+        raise src.error(src.ref_nodes[ref],
+                        f"{owner}: model {ref.model!r} has no {what} {ref.name!r}",
+                        expected=("one of " + ", ".join(close)) if close else None)
 
 
 def _check_unique_names(src: _Source, elements: list[Element], nodes: list[yaml.Node]) -> None:
@@ -642,7 +699,8 @@ def parse_world(text: str, path: Path) -> World:
     top = src.mapping(root, "a world file", required=("directives", "manualplan"))
     directives_key = next(k for k, _ in root.value if k.value == "directives")
     directives = top["directives"]
-    models = _directive_models(src, directives)
+    directive_models = _directive_models(src, directives)
+    models = directive_models.names
     directives_text = text[directives_key.start_mark.index:directives.end_mark.index].rstrip()
 
     manifest = src.mapping(top["manualplan"], "the manifest",
@@ -669,6 +727,7 @@ def parse_world(text: str, path: Path) -> World:
         raise src.error(manifest["elements"], "a world needs at least one element")
     elements = [_element(src, n, models, regions) for n in element_nodes]
     _check_unique_names(src, elements, element_nodes)
+    _check_references(src, elements, regions.values(), directive_models.known)
     return World(path=path, directives_text=directives_text, models=models,
                  elements=tuple(elements), regions=tuple(regions.values()),
                  robot_base=robot_base, robot_joints=robot_joints)

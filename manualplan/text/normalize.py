@@ -18,6 +18,12 @@ HYPHENS = frozenset("\u2010\u2011\u2212\ufe63\uff0d\u00ad")
 # Apostrophes that may sit inside a word or start a clitic (Don’t, O’Brien).
 APOSTROPHES = frozenset("'\u2019\u02bc\u2032")
 SOFT_HYPHEN = "\u00ad"
+# Invisible characters that glue the letters on either side into one word ("ke\u200dy" is
+# "key"); anywhere else (between emoji, beside a space) they separate like any Cf character.
+JOINERS = frozenset("\u200c\u200d\u2060\ufeff")
+# Step markers and bullets that live among the dingbats (segment.py reads them in the shadow).
+_DINGBAT_MARKERS = frozenset(chr(c) for c in range(0x2776, 0x2794)) | frozenset(
+    "\u2713\u2714\u27a2\u27a4")
 
 # PTB escapes for brackets, as Stanford's tokenizer writes them.
 BRACKETS = {"(": "-LRB-", ")": "-RRB-", "[": "-LSB-", "]": "-RSB-", "{": "-LCB-", "}": "-RCB-"}
@@ -45,11 +51,28 @@ def shadow_char(c: str) -> str:
     return s
 
 
+def is_pictograph(c: str) -> bool:
+    """An emoji or one of its modifiers: no word, no punctuation, so no token either.
+
+    Left as tokens, the parser tags 👍 as an adverb and the parts of 👨‍👩‍👧 as a noun, an
+    adverb and a conjunction, and the plan gains steps nobody wrote.
+    """
+    o = ord(c)
+    return (0x1F1E6 <= o <= 0x1FAFF                  # regional indicators .. symbols ext.-A
+            or 0x1F000 <= o <= 0x1F0FF               # mahjong, dominoes, cards
+            or (0x2600 <= o <= 0x27BF and c not in _DINGBAT_MARKERS)
+            or 0x2B00 <= o <= 0x2BFF                 # arrows, stars, squares (⭐ ⬆)
+            or 0xFE00 <= o <= 0xFE0F or 0xE0100 <= o <= 0xE01EF     # variation selectors
+            or o == 0x20E3 or 0xE0000 <= o <= 0xE007F)              # keycap, tag characters
+
+
 def _classify(c: str) -> str:
     if c.isspace():
         return " "          # lines are split on the original text, not here
     if c == SOFT_HYPHEN:
         return "a"          # joins the word it splits; dropped from the token text
+    if is_pictograph(c):
+        return " "
     category = unicodedata.category(c)
     if category == "Cf":
         return " "          # zero-width spaces, BOMs, bidi marks: invisible separators
@@ -80,7 +103,12 @@ def shadow(text: str) -> str:
     """The shadow of `text`: same length, one classifying character per character."""
     if text.isascii():
         return text.translate(_ASCII_SPACES)
-    return "".join([shadow_char(c) for c in text])
+    shade = [shadow_char(c) for c in text]
+    for i, c in enumerate(text):
+        if c in JOINERS and 0 < i < len(text) - 1 and shade[i - 1].isalnum() \
+                and shade[i + 1].isalnum():
+            shade[i] = "a"      # dropped from the token text by ptb_word, as a Cf character
+    return "".join(shade)
 
 
 def ptb_word(original: str) -> str:

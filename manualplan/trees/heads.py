@@ -108,26 +108,32 @@ def head_child_position(tree: Tree, node: int) -> int:
     return 0  # pragma: no cover - every rule list is non-empty
 
 
-def _build_heads(tree: Tree) -> tuple[int, ...]:
-    heads = []
-    for n in range(len(tree.labels)):
-        p = head_child_position(tree, n)
-        heads.append(-1 if p < 0 else tree.children[n][p])
-    return tuple(heads)
+_UNKNOWN = -2
 
 
-def head_children(tree: Tree) -> tuple[int, ...]:
-    """Per node, the node index of its head child (-1 for leaves); cached on the tree."""
-    return tree.memo("collins_heads", _build_heads)
+def _head_table(tree: Tree) -> list[int]:
+    return [_UNKNOWN] * len(tree.labels)
 
 
 def head_child(tree: Tree, node: int) -> int:
-    return head_children(tree)[node]
+    """The node index of `node`'s head child (-1 for a leaf), worked out on first use and
+    cached on the tree (a pattern usually asks about a few phrases, not all of them)."""
+    table = tree.memo("collins_heads", _head_table)
+    h = table[node]
+    if h == _UNKNOWN:
+        p = head_child_position(tree, node)
+        h = table[node] = -1 if p < 0 else tree.children[node][p]
+    return h
+
+
+def head_children(tree: Tree) -> tuple[int, ...]:
+    """Per node, the node index of its head child (-1 for leaves)."""
+    return tuple(head_child(tree, n) for n in range(len(tree.labels)))
 
 
 def head_word(tree: Tree, node: int) -> int:
     """The leaf reached by following head children down from `node`."""
-    heads = head_children(tree)
-    while heads[node] >= 0:
-        node = heads[node]
+    h = head_child(tree, node)
+    while h >= 0:
+        node, h = h, head_child(tree, h)
     return node

@@ -9,7 +9,7 @@ directly. Nothing with a finite score is skipped, so the result is the exact Vit
 (no beam). A compiled loop is needed because the work is irregular (sparse, data-dependent)
 which numpy cannot vectorize without doing the dense work.
 
-Scores are log-probabilities in float64. The chart keeps two layers per cell: `inside`
+Scores are log-probabilities, in the dtype of the lexical scores passed in. The chart keeps two layers per cell: `inside`
 (after binary rules or the lexicon) and `outside_unary` (after one unary-closure step);
 back-pointers are not stored but recomputed top-down for the few cells of the best tree,
 which keeps memory at two score arrays.
@@ -53,14 +53,15 @@ class CompiledGrammar:
     closure_step: dict
 
     @classmethod
-    def of(cls, grammar: Grammar) -> "CompiledGrammar":
+    def of(cls, grammar: Grammar, dtype=np.float64) -> "CompiledGrammar":
+        """Index layouts for `grammar`, with scores in `dtype` (the chart's dtype)."""
         n = len(grammar.symbols)
-        b, bs = grammar.binary, grammar.binary_score
+        b, bs = grammar.binary, grammar.binary_score.astype(dtype)
         order = np.lexsort((b[:, 2], b[:, 0], b[:, 1]))  # by left, then parent, right
         left_sorted = b[order]
         by_parent = np.lexsort((b[:, 2], b[:, 1], b[:, 0]))
         parent_sorted = b[by_parent]
-        c, cs = grammar.closure, grammar.closure_score
+        c, cs = grammar.closure, grammar.closure_score.astype(dtype)
         by_child = np.lexsort((c[:, 0], c[:, 1]))
         by_cparent = np.lexsort((c[:, 1], c[:, 0]))
         return cls(
@@ -130,8 +131,11 @@ def fill_chart(lex, lptr, lright, lparent, lscore, cptr, cparent, cscore):
     """
     n, n_symbols = lex.shape
     cells = n * (n + 1) // 2
-    inside = np.full((cells, n_symbols), NEG_INF)
-    outside = np.empty((cells, n_symbols))
+    # The chart has the dtype of `lex` (float32 in the parser: half the memory traffic,
+    # ~15 % faster; float64 where exact agreement with another parser is checked).
+    inside = np.empty((cells, n_symbols), dtype=lex.dtype)
+    inside[:] = NEG_INF
+    outside = np.empty((cells, n_symbols), dtype=lex.dtype)
     finite = np.empty((cells, n_symbols), dtype=np.int32)
     n_finite = np.zeros(cells, dtype=np.int64)
     left_capable = np.zeros(n_symbols, dtype=np.bool_)
@@ -206,26 +210,28 @@ def viterbi(g: CompiledGrammar, lex: np.ndarray, goal: int | None = None):
     top = outside[_cell(0, n, n), goal]
     if top == NEG_INF:
         return NEG_INF, None
+    return float(top), _build(g, inside, outside, n, 0, n, goal)
 
-    def after_unary(i: int, j: int, a: int):
-        c = _cell(i, j, n)
-        child = best_unary_child(inside, c, a, g.closure_by_parent_ptr,
-                                 g.closure_by_parent_child, g.closure_by_parent_score)
-        if child == a:
-            return before_unary(i, j, a)
-        chain = [a]
-        while chain[-1] != child:
-            chain.append(g.closure_step[chain[-1], child])
-        node = before_unary(i, j, child)
-        for sym in reversed(chain[:-1]):
-            node = (sym, [node])
-        return node
 
-    def before_unary(i: int, j: int, a: int):
-        if j == i + 1:
-            return (a, [i])
-        k, left, right = best_split(outside, i, j, a, n, g.by_parent_ptr, g.by_parent_left,
+def _build(g: CompiledGrammar, inside, outside, n: int, i: int, j: int, a: int):
+    """The best subtree for symbol `a` over (i, j) after the cell's unary step.
+
+    Plain module functions, not closures: mutually recursive closures form a reference
+    cycle that keeps each sentence's chart alive until the cyclic GC happens to run.
+    """
+    c = _cell(i, j, n)
+    child = best_unary_child(inside, c, a, g.closure_by_parent_ptr,
+                             g.closure_by_parent_child, g.closure_by_parent_score)
+    chain = [a]
+    while chain[-1] != child:
+        chain.append(g.closure_step[chain[-1], child])
+    if j == i + 1:
+        node = (child, [i])
+    else:
+        k, left, right = best_split(outside, i, j, child, n, g.by_parent_ptr, g.by_parent_left,
                                     g.by_parent_right, g.by_parent_score)
-        return (a, [after_unary(i, k, left), after_unary(k, j, right)])
-
-    return float(top), after_unary(0, n, goal)
+        node = (child, [_build(g, inside, outside, n, i, k, left),
+                        _build(g, inside, outside, n, k, j, right)])
+    for sym in reversed(chain[:-1]):
+        node = (sym, [node])
+    return node

@@ -14,14 +14,18 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
+from manualplan.parse.pcfg.annotate import base_label
 from manualplan.parse.pcfg.signatures import signature
 
 WORD_SMOOTHING = 0.1     # alpha (0.1 beat 0.5 by 0.3 WSJ F1): signature mass added to a seen word's tag counts
 SIGNATURE_SMOOTHING = 1.0  # beta: rare-word tag distribution added to a signature's counts
 RARE_COUNT = 1
+TAG_SHRINKAGE = 1.0      # weight of a split tag's own P(w | t) against its base tag's
+INITIAL_LOWER_MIX = 0.5  # share of a capitalized first word's signature mass from its lowercase shape
 
 
 @dataclass(frozen=True)
@@ -84,19 +88,35 @@ class Lexicon:
         if position == 0 and word[:1].isupper() and not word.isupper():
             # A capital that only marks the sentence start: the word may be a name or any
             # lowercase word ("Depress" the button), so both shape classes share the mass.
-            p_sig = 0.5 * p_sig + 0.5 * self.tag_given_signature(word.lower(), 1)
+            p_sig = (1 - INITIAL_LOWER_MIX) * p_sig + INITIAL_LOWER_MIX * self.tag_given_signature(word.lower(), 1)
         counts = self.counts_of(word, position)
         if counts is None:
             return p_sig
         return (counts + WORD_SMOOTHING * p_sig) / (counts.sum() + WORD_SMOOTHING)
 
-    def log_emission(self, word: str, position: int) -> np.ndarray:
-        """log P(w | t) + const(w), -inf for impossible tags."""
+    @cached_property
+    def _base(self) -> tuple[np.ndarray, int, np.ndarray, np.ndarray]:
+        """Each tag's base-tag index, the number of bases, P(t) and P(base)."""
+        bases = sorted({base_label(t) for t in self.tags})
+        index = {b: i for i, b in enumerate(bases)}
+        of = np.array([index[base_label(t)] for t in self.tags], dtype=np.int64)
         p_tag = self.tag_counts / self.tag_counts.sum()
+        p_base = np.bincount(of, weights=p_tag, minlength=len(bases))
+        return of, len(bases), p_tag, p_base
+
+    def log_emission(self, word: str, position: int) -> np.ndarray:
+        """log P(w | t) - log P(w), -inf for impossible tags.
+
+        P(w | t) of a split tag (VB^VP) is shrunk toward that of its base tag (VB): the
+        splits cut each tag's counts into many small ones.
+        """
+        of, n_bases, p_tag, p_base = self._base
         p = self.tag_given_word(word, position)
         with np.errstate(divide="ignore", invalid="ignore"):
-            out = np.where((p > 0) & (p_tag > 0), np.log(np.maximum(p, 1e-300)) - np.log(np.maximum(p_tag, 1e-300)), -np.inf)
-        return out
+            ratio = np.where(p_tag > 0, p / p_tag, 0.0)
+            base_ratio = np.bincount(of, weights=p, minlength=n_bases) / p_base
+            mixed = TAG_SHRINKAGE * ratio + (1.0 - TAG_SHRINKAGE) * base_ratio[of]
+            return np.where(mixed > 0, np.log(mixed), -np.inf)
 
     def known(self, word: str, position: int = 1) -> bool:
         return self.counts_of(word, position) is not None

@@ -26,6 +26,9 @@ from manualplan.trees import Nested, Tree
 # CKY is cubic: at 70 tokens one parse already takes seconds; longer input is not a
 # sentence a manual means, so it gets the flat tagged tree at once.
 MAX_CKY_TOKENS = 70
+# float32 scores: same trees as float64 except where two parses' log-probabilities agree to
+# ~1e-6 (then either is a best parse at that precision), ~15 % faster.
+CHART_DTYPE = np.float32
 
 
 @dataclass(frozen=True)
@@ -38,17 +41,17 @@ class _Stage:
     @classmethod
     def of(cls, grammar: Grammar, lexicon: Lexicon) -> "_Stage":
         ids = grammar.symbol_id()
-        return cls(grammar, CompiledGrammar.of(grammar), lexicon,
+        return cls(grammar, CompiledGrammar.of(grammar, CHART_DTYPE), lexicon,
                    np.array([ids[t] for t in lexicon.tags], dtype=np.int64))
 
-    def lexical_scores(self, tokens: Sequence[str]) -> np.ndarray:
-        lex = np.full((len(tokens), len(self.grammar.symbols)), -np.inf)
+    def lexical_scores(self, tokens: Sequence[str], dtype=np.float64) -> np.ndarray:
+        lex = np.full((len(tokens), len(self.grammar.symbols)), -np.inf, dtype=dtype)
         for i, word in enumerate(tokens):
             lex[i, self.tag_symbols] = self.lexicon.log_emission(word, i)
         return lex
 
     def parse(self, tokens: Sequence[str]) -> Nested | None:
-        score, best = viterbi(self.compiled, self.lexical_scores(tokens))
+        score, best = viterbi(self.compiled, self.lexical_scores(tokens, CHART_DTYPE))
         if best is None:
             return None
         symbols = self.grammar.symbols

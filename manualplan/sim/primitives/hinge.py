@@ -11,7 +11,7 @@ import numpy as np
 from manualplan.sim.ik import PoseTarget
 from manualplan.sim.motion import Keyframe, MotionContext, run_keyframes
 from manualplan.sim.primitives import Effect, attempt, rounded
-from manualplan.sim.primitives.press import FINGERTIP_FRONT
+from manualplan.sim.primitives.press import fingertip_target
 from manualplan.sim.scene import GRIPPER_CLOSED, GRIPPER_OPEN
 
 MARGIN = 0.15            # rad (or m/10) driven past the threshold, so the part's lag is covered
@@ -19,6 +19,8 @@ WAYPOINT_STEP = 0.12     # rad between path waypoints
 PUSH_DEPTH = 0.012       # m the fingertips lead the surface they push
 STANDOFF = 0.06
 SPEED = 0.5              # rad/s along the path
+PUSH_TILT = 1.2          # rad the gripper may point away from the push direction
+HELD_TILT = 0.4          # rad the gripper may turn on a held handle as the part swings
 
 
 def articulate(ctx: MotionContext, joint, *, raising: bool, threshold: float,
@@ -68,17 +70,20 @@ def _articulate(ctx, joint, raising, threshold, handle, push) -> Effect:
     touching = (joint.child_body(), joint.parent_body())
 
     if use_handle:
-        def at(X, back=0.0):
+        def at(X, back=0.0, tolerance=0.1):
             R = X.rotation().matrix()
             approach = R @ (vector / np.linalg.norm(vector))
             return PoseTarget(tuple(X.translation() - back * approach), approach=tuple(approach),
-                              fingers_perpendicular_to=tuple(R[:, 2]), approach_tolerance=0.1)
+                              fingers_perpendicular_to=tuple(R[:, 2]),
+                              approach_tolerance=tolerance)
         frames = [Keyframe("before the handle", at(poses[0], STANDOFF), GRIPPER_OPEN,
-                           move_base=True, base_for=tuple(at(X) for X in poses),
+                           move_base=True,
+                           base_for=tuple(at(X, tolerance=HELD_TILT) for X in poses),
                            touching=touching),
                   Keyframe("grasp the handle", at(poses[0]), touching=touching),
                   Keyframe("close on the handle", gripper=GRIPPER_CLOSED, duration=0.6)]
-        frames += [Keyframe(f"move to {v:.2f}", at(X), duration=segment, touching=touching)
+        frames += [Keyframe(f"move to {v:.2f}", at(X, tolerance=HELD_TILT), duration=segment,
+                            touching=touching)
                    for v, X in zip(values[1:], poses[1:])]
         # Backing off may tilt the wrist: only getting clear matters.
         back_off = replace(at(poses[-1], STANDOFF), approach_tolerance=0.6,
@@ -87,9 +92,10 @@ def _articulate(ctx, joint, raising, threshold, handle, push) -> Effect:
                    Keyframe("back off", back_off, touching=touching)]
     else:
         def at(X, depth=PUSH_DEPTH):
+            # The fingertips push along the path; the gripper may point up to PUSH_TILT off
+            # it (a cover open towards the back is pushed from above, not from behind).
             direction = X.rotation().matrix() @ (vector / np.linalg.norm(vector))
-            p = X.translation() + direction * (depth - FINGERTIP_FRONT)
-            return PoseTarget(tuple(p), approach=tuple(direction), approach_tolerance=0.15)
+            return fingertip_target(X.translation(), direction, depth, tilt=PUSH_TILT)
         frames = [Keyframe("before the push point", at(poses[0], -STANDOFF), GRIPPER_CLOSED,
                            move_base=True, base_for=tuple(at(X) for X in poses),
                            touching=touching),

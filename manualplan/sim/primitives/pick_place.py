@@ -142,16 +142,24 @@ def _place(ctx, body, target, region, from_above, near, upright_deg) -> Effect:
         approach[2], fingers_normal = 0.0, UP
     approach /= np.linalg.norm(approach)
     tool_target = target + (tool.translation() - station.body_pose(body).translation())
+    level = approach.copy()
+    level[2] = 0.0
+    level = (level / np.linalg.norm(level) if np.linalg.norm(level) > 0.2
+             else horizontal_approach(station, tool_target))
 
-    def at(**offsets):
-        return side_grasp(tool_target, approach, fingers_normal=fingers_normal, **offsets)
+    def at(back=0.0, up=0.0):
+        # Back off level (not along a tilted approach), so the carried object comes in
+        # from in front of the appliance rather than through its top.
+        return side_grasp(tool_target - back * level, approach, fingers_normal=fingers_normal,
+                          up=up)
 
-    before = at(up=0.06) if from_above else at(back=PRE_GRASP, up=0.015)
+    clearance = 0.06 if from_above else 0.015
     touching = (body, *near)
     run_keyframes(ctx, [
-        Keyframe("before the target", before, move_base=True, base_for=at(up=0.008),
+        Keyframe("before the target", at(back=PRE_GRASP, up=clearance), move_base=True,
+                 base_for=(at(up=clearance), at(up=0.008)), touching=touching),
+        Keyframe("over the target" if from_above else "slide in", at(up=clearance),
                  touching=touching),
-        *([] if from_above else [Keyframe("slide in", at(up=0.015), touching=touching)]),
         Keyframe("lower", at(up=0.008), touching=touching),
         Keyframe("release", gripper=GRIPPER_OPEN, duration=0.6),
         Keyframe("retreat", at(back=PRE_GRASP, up=0.02), touching=touching),

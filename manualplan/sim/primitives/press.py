@@ -17,10 +17,12 @@ STANDOFF = 0.05          # m in front of the button before and after a press
 OVERSHOOT = 0.004        # m pushed beyond the threshold (the button's end stop takes the rest)
 
 
-def fingertip_target(point, direction, depth: float) -> PoseTarget:
-    """Tool pose that puts the closed fingertips `depth` m past `point` along `direction`."""
-    p = np.asarray(point, float) + direction * (depth - FINGERTIP_FRONT)
-    return PoseTarget(tuple(p), approach=tuple(direction), approach_tolerance=0.08)
+def fingertip_target(point, direction, depth: float, tilt: float = 0.08) -> PoseTarget:
+    """Put the closed fingertips' front `depth` m past `point` along `direction`, the
+    gripper pointing along `direction` within `tilt` rad."""
+    p = np.asarray(point, float) + direction * depth
+    return PoseTarget(tuple(p), approach=tuple(direction), approach_tolerance=tilt,
+                      tool_point=(FINGERTIP_FRONT, 0.0, 0.0))
 
 
 def press(ctx: MotionContext, joint, point_frame, direction_in_frame, threshold: float,

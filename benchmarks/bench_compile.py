@@ -1,0 +1,474 @@
+"""Compile quality and speed: manualplan vs the method's own extraction, on the same trees.
+
+    NLTK_DATA=../shared/nltk_data .venv/bin/python benchmarks/bench_compile.py
+        [--manuals DIR] [--rules DIR] [--repeat N] [--no-memory] [--profile [--profile-out FILE]]
+        [-v]
+
+Over the regression manuals (NAME.txt + NAME.expected.yaml), both tools get the very same
+parse trees from manualplan's parser: manualplan's rules + compiler (`compile_text`), and the
+peer `seed_method.py`, the paper's algorithm (prune `S >> VP`, verb + last noun of the NP).
+Both are scored by `manualplan.plan.evaluate.score_plan`, so the comparison isolates the
+extraction method. Reported:
+
+- step precision / recall / F1 over all manuals;
+- sentences of the paper's Text 2 (`paper_text2`) fully right, out of 10: every step key
+  (sentence, action, object head) and every prohibition of the sentence found, nothing more
+  (the paper's own judgement, action and object); and the same with locations, modifiers and
+  times also right;
+- sentences/second of the extraction stage with the trees given (manualplan's figure includes
+  text segmentation, measured alone too), and end to end (segment + parse + extraction) with the
+  parse cache off and on (a private cache in a temporary directory);
+- peak Python heap (tracemalloc) of each stage, and the process's peak RSS;
+- ratios manualplan / seed for each figure.
+
+Speed figures are the best of --repeat runs; each run gets fresh tree objects built before the
+clock starts, so per-tree caches (label index, heads) are paid in every run, as on new parses.
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import gc
+import os
+import pstats
+import resource
+import sys
+import tempfile
+import time
+import tracemalloc
+from collections import Counter
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+sys.path.insert(0, str(REPO / "benchmarks"))
+os.environ.setdefault("NLTK_DATA", str(REPO.parent / "shared" / "nltk_data"))
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import yaml  # noqa: E402
+
+import seed_method  # noqa: E402
+from manualplan.io import read_text  # noqa: E402
+from manualplan.parse import ParseCache, get_parser, parse_document  # noqa: E402
+from manualplan.parse.backend import ParseOutcome  # noqa: E402
+from manualplan.plan.evaluate import Totals, expected_key, score_plan, step_key  # noqa: E402
+from manualplan.plan.lexicon import DEFAULT_LEXICON, load_lexicon  # noqa: E402
+from manualplan.plan.model import Plan  # noqa: E402
+from manualplan.plan.pipeline import DEFAULT_RULES, compile_text  # noqa: E402
+from manualplan.rules import load_rules  # noqa: E402
+from manualplan.text import segment  # noqa: E402
+from manualplan.trees import Tree  # noqa: E402
+
+TEXT2 = "paper_text2"
+TEXT2_SENTENCES = 10
+PAPER_TEXT2_RIGHT = 6        # the method's own run, with the Stanford parser (paper, Table 2)
+
+
+@dataclass(frozen=True)
+class Manual:
+    name: str
+    path: Path
+    text: str
+    expected: dict
+
+
+@dataclass(frozen=True)
+class ParsedManual:
+    manual: Manual
+    sentences: tuple[int, ...]                  # sentence indexes, in order
+    words: tuple[tuple[str, ...], ...]          # what the parser got, per sentence
+    outcomes: tuple[ParseOutcome, ...]          # the parser's answer, per sentence
+
+
+# -- the two tools ---------------------------------------------------------------------------
+
+class TreeTable:
+    """A parser backend that answers from trees parsed beforehand: `compile_text` then runs
+    exactly as in the product, minus the parsing. A sentence it does not know is an error."""
+
+    def __init__(self, name: str, model: str, outcomes: dict[tuple[str, ...], ParseOutcome]):
+        self.name, self.model, self._outcomes = name, model, outcomes
+
+    def parse(self, tokens: Sequence[str]) -> ParseOutcome:
+        return self._outcomes[tuple(tokens)]
+
+
+def manualplan_compile(manual: Manual, rules, parser, cache, lexicon) -> Plan:
+    return compile_text(manual.text, str(manual.path), rules=rules, parser=parser, cache=cache,
+                        lexicon=lexicon).plan
+
+
+def seed_extract(manual: Manual, sentences: Sequence[int], nltk_trees: Sequence) -> Plan:
+    pairs = [(index, seed_method.extract_from_tree(tree)) for index, tree in zip(sentences, nltk_trees)]
+    return seed_method.to_plan(pairs, str(manual.path))
+
+
+def seed_end_to_end(manual: Manual, parser, cache) -> Plan:
+    document = segment(manual.text, source=str(manual.path))
+    parsed = parse_document(document, parser, cache) if document.sentences else []
+    return seed_extract(manual, [p.sentence.index for p in parsed],
+                        [p.tree.to_nltk() for p in parsed])
+
+
+# -- data ------------------------------------------------------------------------------------
+
+def load_manuals(directory: Path) -> list[Manual]:
+    paths = sorted(p for p in directory.glob("*.txt") if p.with_suffix(".expected.yaml").exists())
+    if not paths:
+        sys.exit(f"{directory}: no NAME.txt with a NAME.expected.yaml beside it")
+    return [Manual(p.stem, p, read_text(p), yaml.safe_load(read_text(p.with_suffix(".expected.yaml"))) or {})
+            for p in paths]
+
+
+def parse_manuals(manuals: Sequence[Manual], parser, cache) -> list[ParsedManual]:
+    out = []
+    for m in manuals:
+        document = segment(m.text, source=str(m.path))
+        parsed = parse_document(document, parser, cache) if document.sentences else []
+        out.append(ParsedManual(
+            m, tuple(p.sentence.index for p in parsed), tuple(p.sentence.words for p in parsed),
+            tuple(ParseOutcome(p.tree, p.warnings, p.fallback) for p in parsed)))
+    return out
+
+
+def fresh_table(parsed: Sequence[ParsedManual], name: str, model: str) -> TreeTable:
+    """New Tree objects (no per-tree caches yet) for one timed run."""
+    outcomes = {}
+    for pm in parsed:
+        for words, o in zip(pm.words, pm.outcomes):
+            outcomes[words] = ParseOutcome(Tree(o.tree.to_nested()), o.warnings, o.fallback)
+    return TreeTable(name, model, outcomes)
+
+
+def nltk_trees(parsed: Sequence[ParsedManual]) -> list[list]:
+    return [[o.tree.to_nltk() for o in pm.outcomes] for pm in parsed]
+
+
+# -- scoring ---------------------------------------------------------------------------------
+
+def sentences_right(plan: Plan, expected: dict, sentences: range, judgement: str) -> int:
+    """Sentences whose steps and prohibitions are exactly the expected ones. `judgement`:
+    "keys" (sentence, action, object head); "paper" the same, but an object that is the
+    expected step's location counts ("plug into outlet": the paper's Table 2 takes 'plug'
+    'outlet' as right); "attributes" keys, and locations, modifiers, times also right."""
+    right = 0
+    for index in sentences:
+        predicted = [s for s in plan.steps if not s.implied and s.sentence == index]
+        gold = [g for g in expected.get("steps") or [] if int(g["sentence"]) == index]
+        forbidden = Counter((c.sentence, c.action, c.object.head if c.object else None)
+                            for c in plan.constraints if c.sentence == index)
+        gold_forbidden = Counter(expected_key(c) for c in expected.get("constraints") or []
+                                 if int(c["sentence"]) == index)
+        keys = Counter(paper_key(s, gold) if judgement == "paper" else step_key(s) for s in predicted)
+        ok = keys == Counter(map(expected_key, gold)) and forbidden == gold_forbidden
+        if ok and judgement == "attributes":
+            sub_plan = Plan(plan.source, plan.title, tuple(predicted))
+            ok = not score_plan("", sub_plan, {"steps": gold}).attribute_errors
+        right += ok
+    return right
+
+
+def paper_key(step, gold: Sequence[dict]):
+    """The step's key, its object read as the location when the expected step has that."""
+    key = step_key(step)
+    for g in gold:
+        where = g.get("location") or {}
+        if (g.get("object") is None and str(g["action"]).lower() == step.action
+                and str(where.get("object", "")).lower() == key[2]):
+            return (key[0], key[1], None)
+    return key
+
+
+@dataclass(frozen=True)
+class Quality:
+    totals: Totals
+    text2_right: dict[str, int]          # judgement -> sentences right
+
+
+def quality(plans: dict[str, Plan], manuals: Sequence[Manual]) -> Quality:
+    scores = tuple(score_plan(m.name, plans[m.name], m.expected) for m in manuals)
+    text2 = next((m for m in manuals if m.name == TEXT2), None)
+    if text2 is None:
+        return Quality(Totals(scores), {})
+    span = range(1, TEXT2_SENTENCES + 1)
+    return Quality(Totals(scores), {j: sentences_right(plans[TEXT2], text2.expected, span, j)
+                                    for j in ("keys", "paper", "attributes")})
+
+
+# -- measuring -------------------------------------------------------------------------------
+
+def best_times(runs: dict[str, tuple[Callable[[object], object], Callable[[], object]]],
+               repeat: int) -> dict[str, float]:
+    """The fastest of `repeat` runs of each run(prepare()); prepare is not timed. The runs take
+    turns, round by round, so that a change in the machine's load hits them alike."""
+    best = dict.fromkeys(runs, float("inf"))
+    for _ in range(repeat):
+        for name, (run, prepare) in runs.items():
+            arg = prepare()
+            gc.collect()
+            start = time.perf_counter()
+            run(arg)
+            best[name] = min(best[name], time.perf_counter() - start)
+    return best
+
+
+def peak_heap(run: Callable[[object], object], prepare: Callable[[], object]) -> int:
+    """Peak bytes allocated while run(prepare()) runs, above what prepare made."""
+    arg = prepare()
+    gc.collect()
+    tracemalloc.start()
+    try:
+        run(arg)
+        return tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+
+
+@dataclass
+class Row:
+    what: str
+    ours: float | None
+    seed: float | None
+    unit: str
+    higher_is_better: bool = True
+
+
+def fmt(value: float | None, unit: str) -> str:
+    if value is None:
+        return "-"
+    if unit == "MiB":
+        return f"{value / 2**20:.1f} MiB"
+    if unit == "sent/s":
+        return f"{value:,.0f} sent/s" if value >= 100 else f"{value:.1f} sent/s"
+    if unit == "of 10":
+        return f"{value:.0f} of 10"
+    return f"{value:.3f}"
+
+
+def print_table(rows: Sequence[Row]) -> None:
+    print(f"\n{'':<44} {'manualplan':>16} {'seed method':>16} {'ratio':>7}")
+    for r in rows:
+        ratio = f"{r.ours / r.seed:.2f}" if r.ours is not None and r.seed else "-"
+        print(f"{r.what:<44} {fmt(r.ours, r.unit):>16} {fmt(r.seed, r.unit):>16} {ratio:>7}")
+
+
+def print_misses(name: str, plans: dict[str, Plan], manuals: Sequence[Manual]) -> None:
+    print(f"\n{name}: misses and spurious steps")
+    for m in manuals:
+        s = score_plan(m.name, plans[m.name], m.expected)
+        for key in s.missing:
+            print(f"  {m.name:<16} missing  {key}")
+        for key in s.spurious:
+            print(f"  {m.name:<16} spurious {key}")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--manuals", type=Path, default=REPO / "tests" / "data" / "manuals")
+    ap.add_argument("--rules", type=Path, default=DEFAULT_RULES)
+    ap.add_argument("--repeat", type=int, default=5, help="runs per speed figure (best is kept)")
+    ap.add_argument("--e2e-repeat", type=int, default=2,
+                    help="runs of the cache-off end-to-end figure (each parses every sentence)")
+    ap.add_argument("--no-memory", action="store_true", help="skip the tracemalloc passes")
+    ap.add_argument("--profile", action="store_true",
+                    help="only cProfile manualplan's extraction stage (trees given), print the top")
+    ap.add_argument("--breakdown", action="store_true",
+                    help="only time the parts of manualplan's extraction stage (no profiler)")
+    ap.add_argument("--profile-out", type=Path, help="also write the pstats file here")
+    ap.add_argument("-v", "--verbose", action="store_true", help="list each tool's misses")
+    args = ap.parse_args(argv)
+
+    manuals = load_manuals(args.manuals)
+    rules = load_rules(args.rules)
+    lexicon = load_lexicon(DEFAULT_LEXICON)
+    parser = get_parser("pcfg")
+    n_sentences = 0
+    with tempfile.TemporaryDirectory(prefix="bench-compile-") as tmp:
+        cache = ParseCache(Path(tmp) / "parses.sqlite3")
+        t0 = time.perf_counter()
+        parsed = parse_manuals(manuals, parser, cache)       # also warms the private cache
+        first_parse = time.perf_counter() - t0
+        n_sentences = sum(len(pm.sentences) for pm in parsed)
+        n_tokens = sum(len(w) for pm in parsed for w in pm.words)
+        print(f"{len(manuals)} manuals, {n_sentences} sentences, {n_tokens} tokens; parser "
+              f"{parser.name} {parser.model}; first parse of all {first_parse:.1f} s "
+              f"(model load and JIT included)")
+
+        # quality: one run of each tool on the same trees
+        table = fresh_table(parsed, parser.name, parser.model)
+        ours_plans = {pm.manual.name: manualplan_compile(pm.manual, rules, table, None, lexicon)
+                      for pm in parsed}
+        seed_plans = {pm.manual.name: seed_extract(pm.manual, pm.sentences, trees)
+                      for pm, trees in zip(parsed, nltk_trees(parsed))}
+        ours_q, seed_q = quality(ours_plans, manuals), quality(seed_plans, manuals)
+
+        # speed, trees given
+        def run_ours(table: TreeTable) -> None:
+            for pm in parsed:
+                manualplan_compile(pm.manual, rules, table, None, lexicon)
+
+        if args.breakdown:
+            print_breakdown(parsed, rules, lexicon, run_ours, args.repeat)
+            cache.close()
+            return 0
+        if args.profile:
+            profile_stage(run_ours, fresh_table(parsed, parser.name, parser.model),
+                          args.profile_out)
+            cache.close()
+            return 0
+
+        def run_seed(trees: list[list]) -> None:
+            for pm, ts in zip(parsed, trees):
+                seed_extract(pm.manual, pm.sentences, ts)
+
+        def run_segment(_: object) -> None:
+            for m in manuals:
+                segment(m.text, source=str(m.path))
+
+        new_table = lambda: fresh_table(parsed, parser.name, parser.model)  # noqa: E731
+        none = lambda: None  # noqa: E731
+        stage = best_times({"ours": (run_ours, new_table),
+                            "seed": (run_seed, lambda: nltk_trees(parsed)),
+                            "segment": (run_segment, none),
+                            "convert": (lambda _: nltk_trees(parsed), none)}, args.repeat)
+
+        # speed, end to end
+        def e2e_ours(c) -> Callable[[object], None]:
+            return lambda _: [manualplan_compile(m, rules, parser, c, lexicon) for m in manuals]
+
+        def e2e_seed(c) -> Callable[[object], None]:
+            return lambda _: [seed_end_to_end(m, parser, c) for m in manuals]
+
+        cold = best_times({"ours": (e2e_ours(None), none), "seed": (e2e_seed(None), none)},
+                          args.e2e_repeat)
+        warm = best_times({"ours": (e2e_ours(cache), none), "seed": (e2e_seed(cache), none)},
+                          args.repeat)
+
+        memory = None
+        if not args.no_memory:
+            memory = (peak_heap(run_ours, new_table),
+                      peak_heap(run_seed, lambda: nltk_trees(parsed)),
+                      peak_heap(e2e_ours(cache), none),
+                      peak_heap(e2e_seed(cache), none))
+
+        cache.close()
+
+    rate = lambda seconds: n_sentences / seconds  # noqa: E731
+    rows = [
+        Row("step precision", ours_q.totals.precision, seed_q.totals.precision, ""),
+        Row("step recall", ours_q.totals.recall, seed_q.totals.recall, ""),
+        Row("step F1", ours_q.totals.f1, seed_q.totals.f1, ""),
+    ]
+    for judgement, what in (("keys", "action + object"), ("paper", "paper's judgement"),
+                            ("attributes", "+ attributes")):
+        if judgement in ours_q.text2_right:
+            rows.append(Row(f"Text 2 sentences right ({what})", ours_q.text2_right[judgement],
+                            seed_q.text2_right[judgement], "of 10"))
+    rows += [
+        Row("extraction, trees given", rate(stage["ours"]), rate(stage["seed"]), "sent/s"),
+        Row("end to end, parse cache off", rate(cold["ours"]), rate(cold["seed"]), "sent/s"),
+        Row("end to end, parse cache on (warm)", rate(warm["ours"]), rate(warm["seed"]), "sent/s"),
+    ]
+    if memory:
+        rows += [Row("peak heap, extraction (trees given)", memory[0], memory[1], "MiB", False),
+                 Row("peak heap, end to end (cache on)", memory[2], memory[3], "MiB", False)]
+    print_table(rows)
+    gold = sum(s.expected for s in ours_q.totals.scores)
+    print(f"\n{gold} expected steps; the paper's own run got {PAPER_TEXT2_RIGHT} of 10 Text 2 "
+          "sentences right with the Stanford parser.")
+    print(f"manualplan's extraction figure includes segmentation: {1e3 * stage['segment']:.1f} ms "
+          f"of {1e3 * stage['ours']:.1f} ms ({rate(stage['ours'] - stage['segment']):,.0f} sent/s "
+          f"without it); the seed gets nltk trees made before the clock "
+          f"({1e3 * stage['convert']:.1f} ms to convert them all).")
+    print(f"peak RSS of this process: {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MiB")
+    if args.verbose:
+        print_misses("manualplan", ours_plans, manuals)
+        print_misses("seed method", seed_plans, manuals)
+    return 0
+
+
+class UntracedRules:
+    """The rule set run with trace=False, as a pipeline that shows no trace could."""
+
+    def __init__(self, rules):
+        self._rules = rules
+
+    def run(self, tree):
+        return self._rules.run(tree, trace=False)
+
+
+def print_breakdown(parsed: Sequence[ParsedManual], rules, lexicon,
+                    run_ours: Callable[[TreeTable], None], repeat: int) -> None:
+    """Where the trees-given stage spends its time, each part timed alone (best of `repeat`)."""
+    from manualplan.plan.compiler import SentenceInput, compile_plan
+
+    table = lambda: fresh_table(parsed, "pcfg", "")  # noqa: E731
+    trees = lambda: [o.tree for o in table()._outcomes.values()]  # noqa: E731
+    results = [rules.run(t) for t in trees()]
+
+    def run_untraced(t: TreeTable) -> None:
+        for pm in parsed:
+            manualplan_compile(pm.manual, UntracedRules(rules), t, None, lexicon)
+
+    def run_rules(trace: bool) -> Callable[[list], None]:
+        return lambda ts: [rules.run(t, trace=trace) for t in ts]
+
+    def run_compiler(_: object) -> None:
+        inputs = [SentenceInput(index=i, text="", span=(0, 0), token_spans=(), tree=t,
+                                pruned=r.pruned, records=r.records, warnings=())
+                  for i, (t, r) in enumerate(zip(trees_now, results), 1)]
+        compile_plan(inputs, lexicon, source="", title=None, parser={"name": "", "model": ""})
+
+    def run_ptb(_: object) -> None:
+        for t, r in zip(trees_now, results):
+            str(t), str(r.pruned) if r.pruned is not None else ""
+
+    def run_segment(_: object) -> None:
+        for pm in parsed:
+            segment(pm.manual.text, source=str(pm.manual.path))
+
+    def run_rule_ids(_: object) -> None:
+        for rule in all_rules:
+            rule.id
+
+    trees_now = trees()
+    all_rules = [rule for stage in rules.stages for rule in stage.rules] * 100
+    t = best_times({
+        "whole stage (compile_text, trees given)": (run_ours, table),
+        "  same, rules.run(trace=False)": (run_untraced, table),
+        "rules.run, trace on": (run_rules(True), trees),
+        "rules.run, trace=False": (run_rules(False), trees),
+        "compile_plan alone (records given)": (run_compiler, lambda: None),
+        "  of which str(tree) + str(pruned)": (run_ptb, lambda: None),
+        "segment (text -> sentences)": (run_segment, lambda: None),
+    }, repeat)
+    ids = best_times({"ids": (run_rule_ids, lambda: None)}, repeat)["ids"] / len(all_rules)
+    n = sum(len(pm.sentences) for pm in parsed)
+    whole = t["whole stage (compile_text, trees given)"]
+    print(f"\nwhere the extraction stage's time goes ({n} sentences, best of {repeat}):")
+    for name, seconds in t.items():
+        print(f"  {name:<44} {1e3 * seconds:8.1f} ms  {100 * seconds / whole:5.1f} %  "
+              f"{n / seconds:8,.0f} sent/s")
+    print(f"  Rule.id (a Path built per call)              {1e6 * ids:8.2f} us a call "
+          f"({sum(len(s.rules) for s in rules.stages)} rules)")
+
+
+def profile_stage(run: Callable[[object], None], arg: object, out: Path | None) -> None:
+    profiler = cProfile.Profile()
+    profiler.enable()
+    run(arg)
+    profiler.disable()
+    stats = pstats.Stats(profiler, stream=sys.stdout).strip_dirs()
+    if out:
+        stats.dump_stats(str(out))
+    print("\n== cProfile: manualplan extraction stage, trees given (by own time) ==")
+    stats.sort_stats("tottime").print_stats(25)
+    print("== by cumulative time ==")
+    stats.sort_stats("cumulative").print_stats(30)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

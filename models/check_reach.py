@@ -1,0 +1,125 @@
+"""Can the PR2 reach every affordance of a world? Run after moving or resizing a model:
+
+    MANUALPLAN_DRAKE_MODELS=../shared/drake_models OMP_NUM_THREADS=1 \
+        .venv/bin/python models/check_reach.py worlds/thermos_pot.yaml [more worlds]
+
+For each press point, grasp, handle and push point in the manifest, and for each graspable
+object set down in each region, it solves the tool pose with the simulator's own IK (base
+placed by `IkSolver.solve_placing_base`, minimum distance to the world) and prints
+OK/FAIL with the solve time. Poses are taken in the world's start state, except that a
+lift part is raised for regions it covers (the K-Cup housing under the front facing).
+Exit status 1 if an affordance pose fails (except in a world named *unreachable*); an
+object that cannot be set down in some region ("K-Cup in Hot Water Tank") is listed as "no"
+without failing the check.
+"""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import dataclass
+
+import numpy as np
+
+from manualplan.sim.ik import IkSolver, PoseTarget
+from manualplan.sim.motion import base_heading
+from manualplan.sim.scene import Station, StationConfig
+from manualplan.sim.world import Grasp, World, load_world
+
+# Objects that are set down from above are released this high over the region (m).
+DROP_HEIGHT = {"receptacle": 0.055}
+
+
+@dataclass(frozen=True)
+class Probe:
+    label: str
+    target: PoseTarget
+    touching: str          # scoped body name the tool may touch
+    raise_lifts: bool = False
+    required: bool = True  # False: an object set down in a region it may not belong in
+
+
+def grasp_target(X_WG, grasp: Grasp) -> PoseTarget:
+    R = X_WG.rotation().matrix()
+    return PoseTarget(tuple(X_WG.translation()), tuple(R @ np.asarray(grasp.approach)),
+                      fingers_perpendicular_to=None if grasp.yaw_free else tuple(R[:, 2]))
+
+
+def probes(world: World, plant, context) -> list[Probe]:
+    from pydrake.math import RigidTransform
+
+    def frame(ref):
+        return plant.GetFrameByName(ref.name, plant.GetModelInstanceByName(ref.model))
+
+    out = []
+    for e in world.elements:
+        touching = str(e.body)
+        if e.press:
+            X = frame(e.press.point).CalcPoseInWorld(context)
+            out.append(Probe(f"{e.name}: press", PoseTarget(
+                tuple(X.translation()), tuple(X.rotation().matrix() @ e.press.direction)), touching))
+        for g in e.grasps:
+            out.append(Probe(f"{e.name}: grasp",
+                             grasp_target(frame(g.frame).CalcPoseInWorld(context), g), touching))
+        for art in (e.hinge, e.lift, e.knob):
+            if art is None:
+                continue
+            if art.handle:
+                out.append(Probe(f"{e.name}: handle", grasp_target(
+                    frame(art.handle.frame).CalcPoseInWorld(context), art.handle), touching))
+            push = getattr(art, "push", None)
+            if push:
+                X = frame(push.frame).CalcPoseInWorld(context)
+                out.append(Probe(f"{e.name}: push", PoseTarget(
+                    tuple(X.translation()), tuple(X.rotation().matrix() @ push.direction)), touching))
+    holders = [e for e in world.elements if e.region and e.kind in ("receptacle", "region")] + \
+        [e for e in world.elements if e.kind == "fixed" and e.places]
+    for obj in (e for e in world.elements if e.grasps):
+        grasp = obj.grasps[0]
+        X_OG = frame(grasp.frame).GetFixedPoseInBodyFrame()
+        for holder in holders:
+            seen = set()
+            for relation, region in holder.places:
+                if region.name in seen or (holder.kind == "fixed" and relation != "beneath"):
+                    continue
+                seen.add(region.name)
+                X_WR = frame(region.frame).CalcPoseInWorld(context)
+                lift = np.array(region.center) + [0, 0, DROP_HEIGHT.get(holder.kind, 0.005)]
+                X_WG = X_WR @ RigidTransform(lift) @ X_OG
+                out.append(Probe(f"{obj.name} {relation} {holder.name}",
+                                 grasp_target(X_WG, grasp), str(obj.body), raise_lifts=True,
+                                 required=False))
+    return out
+
+
+def check(path: str) -> bool:
+    world = load_world(path)
+    station = Station(world.directives_yaml(), StationConfig(
+        robot_base=world.robot_base, robot_joints=tuple(world.robot_joints)), world.packages)
+    plant, context = station.plant, station.plant_context
+    ik = IkSolver(station)
+    q0 = plant.GetPositions(context)
+    q_lifted = q0.copy()
+    for e in world.elements:
+        if e.lift:
+            joint = plant.GetJointByName(e.lift.joint.name,
+                                         plant.GetModelInstanceByName(e.lift.joint.model))
+            q_lifted[joint.position_start()] = joint.position_upper_limits()[0]
+    all_ok = True
+    print(f"== {path}")
+    for probe in probes(world, plant, context):
+        model, _, name = probe.touching.partition("::")
+        body = plant.GetBodyByName(name, plant.GetModelInstanceByName(model))
+        seed = q_lifted if probe.raise_lifts else q0
+        result = ik.solve_placing_base(probe.target, seed, base_heading(station, seed, probe.target),
+                                       touching=(body,))
+        expected_unreachable = "unreachable" in world.name
+        all_ok &= result.ok or expected_unreachable or not probe.required
+        status = "OK  " if result.ok else ("FAIL" if probe.required else "no  ")
+        print(f"  {status} {result.solve_time * 1000:7.0f} ms  "
+              f"z={probe.target.position[2]:.2f}  {probe.label}  {result.message[:80]}")
+    return all_ok
+
+
+if __name__ == "__main__":
+    ok = all([check(p) for p in sys.argv[1:]])
+    sys.exit(0 if ok else 1)

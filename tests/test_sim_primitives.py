@@ -1,0 +1,156 @@
+"""Each primitive on a small world, run with physics and checked by what it measured.
+
+One executor (one built station) per world, shared by that world's tests in file order: the
+world keeps its state between them (what was opened stays open), as in a real run.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("pydrake")
+
+from manualplan.plan.model import ActionKind, Location, ObjectRef, Plan, Step  # noqa: E402
+from manualplan.sim.executor import Executor  # noqa: E402
+from manualplan.sim.report import Status  # noqa: E402
+from manualplan.sim.scene import StationConfig  # noqa: E402
+from manualplan.sim.world import load_world  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+SHARED = ROOT.parent / "shared"
+DRAKE_MODELS = Path(os.environ.get("MANUALPLAN_DRAKE_MODELS", SHARED / "drake_models"))
+pytestmark = [
+    pytest.mark.slow,
+    pytest.mark.skipif(not (DRAKE_MODELS / "pr2_description").is_dir(),
+                       reason=f"no local drake_models at {DRAKE_MODELS} (the PR2 model)"),
+]
+
+
+def step(kind: str, head: str, mods=(), *, location=None, times=1, id="s1") -> Step:
+    loc = None
+    if location is not None:
+        relation, where = location
+        loc = Location(relation, ObjectRef(where.split()[-1], tuple(where.split()[:-1])))
+    return Step(id=id, sentence=1, action=kind, kind=ActionKind(kind),
+                object=ObjectRef(head, tuple(mods)), location=loc, times=times)
+
+
+def plan_of(*steps: Step) -> Plan:
+    return Plan(source="<test>", title=None, steps=tuple(steps))
+
+
+def executor_for(world: str) -> Executor:
+    return Executor(load_world(ROOT / "worlds" / f"{world}.yaml"),
+                    StationConfig(drake_models=DRAKE_MODELS))
+
+
+@pytest.fixture(scope="module")
+def press_world():
+    return executor_for("test_press")
+
+
+@pytest.fixture(scope="module")
+def pick_world():
+    return executor_for("test_pick_place")
+
+
+@pytest.fixture(scope="module")
+def hinge_world():
+    return executor_for("test_hinge")
+
+
+@pytest.fixture(scope="module")
+def lift_world():
+    return executor_for("test_lift")
+
+
+def only(report):
+    (s,) = report.steps
+    return s
+
+
+def test_press_moves_the_key_past_its_threshold_and_back(press_world):
+    result = only(press_world.run(plan_of(step("press", "key", ["Lock/Unlock"]))))
+    assert result.status is Status.DONE, result.reason
+    m = result.effect.measured
+    threshold = press_world.world.element("Lock/Unlock key").press.threshold
+    assert m["peak_travel_m"][0] >= threshold
+    assert m["final_travel_m"][0] <= press_world.world.element("Lock/Unlock key").press.release
+    assert result.sim_time > 0 and result.wall_time > 0
+
+
+def test_press_twice_presses_twice(press_world):
+    result = only(press_world.run(plan_of(step("press", "key", ["Push"], times=2))))
+    assert result.status is Status.DONE, result.reason
+    assert result.effect.measured["presses"] == 2
+    assert len(result.effect.measured["peak_travel_m"]) == 2
+    assert min(result.effect.measured["peak_travel_m"]) >= 0.004
+
+
+def test_pick_lifts_the_cup_and_place_sets_it_down_in_the_region(pick_world):
+    report = pick_world.run(plan_of(
+        step("pick", "cup", id="1"),
+        step("place", "cup", location=("on", "target area"), id="2")))
+    picked, placed = report.steps
+    assert picked.status is Status.DONE, picked.reason
+    assert picked.effect.measured["rise_m"] > 0.03
+    assert picked.effect.measured["slip_in_gripper_m"] < 0.02
+    assert placed.status is Status.DONE, placed.reason
+    m = placed.effect.measured
+    assert m["in_region"] and m["released"] and m["tilt_deg"] < 15
+    # The check is the world's: the cup's origin really is inside the target box.
+    ex = pick_world
+    cup = ex.body(ex.world.element("cup").body)
+    region = ex.region(ex.world.region("target_area"))
+    assert region.contains(ex.station.body_pose(cup).translation())
+
+
+def test_open_then_close_the_door(hinge_world):
+    door = hinge_world.world.element("door").hinge
+    opened = only(hinge_world.run(plan_of(step("open", "door"))))
+    assert opened.status is Status.DONE, opened.reason
+    assert opened.effect.measured["final"] >= door.open_threshold
+    closed = only(hinge_world.run(plan_of(step("close", "door"))))
+    assert closed.status is Status.DONE, closed.reason
+    assert closed.effect.measured["final"] <= door.closed_threshold
+
+
+def test_turn_the_knob(hinge_world):
+    turned = only(hinge_world.run(plan_of(step("turn", "knob", ["timer"]))))
+    assert turned.status is Status.DONE, turned.reason
+    assert abs(turned.effect.measured["turned"]) >= 0.7 * abs(turned.effect.measured["requested"])
+
+
+def test_lift_then_lower_the_facing(lift_world):
+    facing = lift_world.world.element("front facing").lift
+    lifted = only(lift_world.run(plan_of(step("lift", "facing", ["front"]))))
+    assert lifted.status is Status.DONE, lifted.reason
+    assert lifted.effect.measured["final"] >= facing.up_threshold
+    lowered = only(lift_world.run(plan_of(step("lower", "facing", ["front"]))))
+    assert lowered.status is Status.DONE, lowered.reason
+    assert lowered.effect.measured["final"] <= facing.down_threshold
+
+
+def test_an_unreachable_cup_fails_with_the_reason_and_stops_the_run():
+    ex = executor_for("test_unreachable")
+    report = ex.run(plan_of(step("pick", "cup", id="1"),
+                            step("place", "cup", location=("on", "counter"), id="2")))
+    failed, after = report.steps
+    assert failed.status is Status.FAILED
+    assert not report.ok and report.failed_step is failed
+    assert "reach" in failed.effect.message
+    assert failed.effect.measured["miss_m"] > 0.01
+    assert after.status is Status.NOT_RUN
+
+
+def test_actions_without_a_primitive_are_skipped_never_done(press_world):
+    report = press_world.run(plan_of(step("fill", "key", ["Push"], id="1"),
+                                     step("plug", "key", ["Push"], id="2"),
+                                     step("pick", "key", ["Push"], id="3")))
+    assert [s.status for s in report.steps] == [Status.SKIPPED] * 3
+    assert "not simulated" in report.steps[0].reason
+    assert "cannot pick" in report.steps[2].reason
+    assert report.ok
