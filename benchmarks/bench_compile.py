@@ -1,8 +1,8 @@
 """Compile quality and speed: manualplan vs the method's own extraction, on the same trees.
 
     NLTK_DATA=../shared/nltk_data .venv/bin/python benchmarks/bench_compile.py
-        [--manuals DIR] [--rules DIR] [--repeat N] [--no-memory] [--profile [--profile-out FILE]]
-        [-v]
+        [--manuals DIR] [--rules DIR] [--parser pcfg|stanza [--stanza-dir DIR]] [--repeat N] [--e2e-repeat N] [--clock cpu|wall]
+        [--no-memory] [--breakdown] [--profile [--profile-out FILE]] [-v]
 
 Over the regression manuals (NAME.txt + NAME.expected.yaml), both tools get the very same
 parse trees from manualplan's parser: manualplan's rules + compiler (`compile_text`), and the
@@ -10,19 +10,25 @@ peer `seed_method.py`, the paper's algorithm (prune `S >> VP`, verb + last noun 
 Both are scored by `manualplan.plan.evaluate.score_plan`, so the comparison isolates the
 extraction method. Reported:
 
-- step precision / recall / F1 over all manuals;
+- step precision / recall / F1 over all manuals, and prohibitions found (the method has none);
 - sentences of the paper's Text 2 (`paper_text2`) fully right, out of 10: every step key
   (sentence, action, object head) and every prohibition of the sentence found, nothing more
   (the paper's own judgement, action and object); and the same with locations, modifiers and
-  times also right;
+  times also right; and both again on hand-bracketed trees of Text 2
+  (`benchmarks/data/paper_text2.gold.ptb`), which separates extraction errors from parse errors;
 - sentences/second of the extraction stage with the trees given (manualplan's figure includes
   text segmentation, measured alone too), and end to end (segment + parse + extraction) with the
   parse cache off and on (a private cache in a temporary directory);
 - peak Python heap (tracemalloc) of each stage, and the process's peak RSS;
 - ratios manualplan / seed for each figure.
 
-Speed figures are the best of --repeat runs; each run gets fresh tree objects built before the
-clock starts, so per-tree caches (label index, heads) are paid in every run, as on new parses.
+`--breakdown` times the parts of manualplan's extraction stage one by one instead (rules.run
+with and without trace, the compiler, segmentation); `--profile` runs it under cProfile.
+
+Speed figures are the best of --repeat runs, in CPU time by default (`--clock wall` for
+elapsed time: on a shared machine that measures the neighbours' load as much as ours). Each
+run gets fresh tree objects built before the clock starts, so per-tree caches (label index,
+heads) are paid in every run, as on new parses.
 """
 
 from __future__ import annotations
@@ -65,6 +71,7 @@ from manualplan.trees import Tree  # noqa: E402
 TEXT2 = "paper_text2"
 TEXT2_SENTENCES = 10
 PAPER_TEXT2_RIGHT = 6        # the method's own run, with the Stanford parser (paper, Table 2)
+TEXT2_GOLD = REPO / "benchmarks" / "data" / "paper_text2.gold.ptb"   # hand-bracketed trees
 
 
 @dataclass(frozen=True)
@@ -91,14 +98,19 @@ class TreeTable:
 
     def __init__(self, name: str, model: str, outcomes: dict[tuple[str, ...], ParseOutcome]):
         self.name, self.model, self._outcomes = name, model, outcomes
+        self.unknown: list[tuple[str, ...]] = []   # the front end turns a raise into a flat tree
 
     def parse(self, tokens: Sequence[str]) -> ParseOutcome:
-        return self._outcomes[tuple(tokens)]
+        key = tuple(tokens)
+        if key not in self._outcomes:
+            self.unknown.append(key)
+            raise KeyError(f"no tree parsed beforehand for {' '.join(key)!r}")
+        return self._outcomes[key]
 
 
-def manualplan_compile(manual: Manual, rules, parser, cache, lexicon) -> Plan:
+def manualplan_compile(manual: Manual, rules, parser, cache, lexicon, trace: bool = False) -> Plan:
     return compile_text(manual.text, str(manual.path), rules=rules, parser=parser, cache=cache,
-                        lexicon=lexicon).plan
+                        lexicon=lexicon, trace=trace).plan
 
 
 def seed_extract(manual: Manual, sentences: Sequence[int], nltk_trees: Sequence) -> Plan:
@@ -200,6 +212,10 @@ def quality(plans: dict[str, Plan], manuals: Sequence[Manual]) -> Quality:
 
 # -- measuring -------------------------------------------------------------------------------
 
+CLOCKS = {"cpu": time.process_time, "wall": time.perf_counter}
+clock = CLOCKS["cpu"]
+
+
 def best_times(runs: dict[str, tuple[Callable[[object], object], Callable[[], object]]],
                repeat: int) -> dict[str, float]:
     """The fastest of `repeat` runs of each run(prepare()); prepare is not timed. The runs take
@@ -209,9 +225,9 @@ def best_times(runs: dict[str, tuple[Callable[[object], object], Callable[[], ob
         for name, (run, prepare) in runs.items():
             arg = prepare()
             gc.collect()
-            start = time.perf_counter()
+            start = clock()
             run(arg)
-            best[name] = min(best[name], time.perf_counter() - start)
+            best[name] = min(best[name], clock() - start)
     return best
 
 
@@ -233,7 +249,6 @@ class Row:
     ours: float | None
     seed: float | None
     unit: str
-    higher_is_better: bool = True
 
 
 def fmt(value: float | None, unit: str) -> str:
@@ -245,6 +260,8 @@ def fmt(value: float | None, unit: str) -> str:
         return f"{value:,.0f} sent/s" if value >= 100 else f"{value:.1f} sent/s"
     if unit == "of 10":
         return f"{value:.0f} of 10"
+    if unit == "count":
+        return f"{value:.0f}"
     return f"{value:.3f}"
 
 
@@ -265,153 +282,217 @@ def print_misses(name: str, plans: dict[str, Plan], manuals: Sequence[Manual]) -
             print(f"  {m.name:<16} spurious {key}")
 
 
-def main(argv: Sequence[str] | None = None) -> int:
+def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--manuals", type=Path, default=REPO / "tests" / "data" / "manuals")
     ap.add_argument("--rules", type=Path, default=DEFAULT_RULES)
+    ap.add_argument("--parser", choices=["pcfg", "stanza"], default="pcfg",
+                    help="whose trees both tools get (stanza is closest to the paper's Stanford parser)")
+    ap.add_argument("--stanza-dir", metavar="DIR", help="stanza's downloaded models")
     ap.add_argument("--repeat", type=int, default=5, help="runs per speed figure (best is kept)")
     ap.add_argument("--e2e-repeat", type=int, default=2,
                     help="runs of the cache-off end-to-end figure (each parses every sentence)")
+    ap.add_argument("--clock", choices=sorted(CLOCKS), default="cpu",
+                    help="cpu: this process's CPU time (steadier on a shared machine); wall: elapsed")
     ap.add_argument("--no-memory", action="store_true", help="skip the tracemalloc passes")
-    ap.add_argument("--profile", action="store_true",
-                    help="only cProfile manualplan's extraction stage (trees given), print the top")
     ap.add_argument("--breakdown", action="store_true",
                     help="only time the parts of manualplan's extraction stage (no profiler)")
+    ap.add_argument("--profile", action="store_true",
+                    help="only cProfile manualplan's extraction stage (trees given), print the top")
     ap.add_argument("--profile-out", type=Path, help="also write the pstats file here")
     ap.add_argument("-v", "--verbose", action="store_true", help="list each tool's misses")
-    args = ap.parse_args(argv)
+    return ap.parse_args(argv)
 
-    manuals = load_manuals(args.manuals)
-    rules = load_rules(args.rules)
-    lexicon = load_lexicon(DEFAULT_LEXICON)
-    parser = get_parser("pcfg")
-    n_sentences = 0
-    with tempfile.TemporaryDirectory(prefix="bench-compile-") as tmp:
-        cache = ParseCache(Path(tmp) / "parses.sqlite3")
-        t0 = time.perf_counter()
-        parsed = parse_manuals(manuals, parser, cache)       # also warms the private cache
-        first_parse = time.perf_counter() - t0
-        n_sentences = sum(len(pm.sentences) for pm in parsed)
-        n_tokens = sum(len(w) for pm in parsed for w in pm.words)
-        print(f"{len(manuals)} manuals, {n_sentences} sentences, {n_tokens} tokens; parser "
-              f"{parser.name} {parser.model}; first parse of all {first_parse:.1f} s "
-              f"(model load and JIT included)")
 
-        # quality: one run of each tool on the same trees
-        table = fresh_table(parsed, parser.name, parser.model)
-        ours_plans = {pm.manual.name: manualplan_compile(pm.manual, rules, table, None, lexicon)
-                      for pm in parsed}
-        seed_plans = {pm.manual.name: seed_extract(pm.manual, pm.sentences, trees)
-                      for pm, trees in zip(parsed, nltk_trees(parsed))}
-        ours_q, seed_q = quality(ours_plans, manuals), quality(seed_plans, manuals)
+@dataclass(frozen=True)
+class Bench:
+    """What every measurement shares: the manuals, their trees, and manualplan's set-up."""
 
-        # speed, trees given
-        def run_ours(table: TreeTable) -> None:
-            for pm in parsed:
-                manualplan_compile(pm.manual, rules, table, None, lexicon)
+    manuals: tuple[Manual, ...]
+    parsed: tuple[ParsedManual, ...]
+    rules: object
+    lexicon: object
+    parser: object
+    cache: ParseCache          # private, filled with every sentence's parse
 
-        if args.breakdown:
-            print_breakdown(parsed, rules, lexicon, run_ours, args.repeat)
-            cache.close()
-            return 0
-        if args.profile:
-            profile_stage(run_ours, fresh_table(parsed, parser.name, parser.model),
-                          args.profile_out)
-            cache.close()
-            return 0
+    @property
+    def sentences(self) -> int:
+        return sum(len(pm.sentences) for pm in self.parsed)
 
-        def run_seed(trees: list[list]) -> None:
-            for pm, ts in zip(parsed, trees):
-                seed_extract(pm.manual, pm.sentences, ts)
+    def table(self) -> TreeTable:
+        return fresh_table(self.parsed, self.parser.name, self.parser.model)
 
-        def run_segment(_: object) -> None:
-            for m in manuals:
-                segment(m.text, source=str(m.path))
+    def nltk_trees(self) -> list[list]:
+        return nltk_trees(self.parsed)
 
-        new_table = lambda: fresh_table(parsed, parser.name, parser.model)  # noqa: E731
-        none = lambda: None  # noqa: E731
-        stage = best_times({"ours": (run_ours, new_table),
-                            "seed": (run_seed, lambda: nltk_trees(parsed)),
-                            "segment": (run_segment, none),
-                            "convert": (lambda _: nltk_trees(parsed), none)}, args.repeat)
+    def run_ours(self, table: TreeTable) -> None:
+        for pm in self.parsed:
+            manualplan_compile(pm.manual, self.rules, table, None, self.lexicon)
 
-        # speed, end to end
-        def e2e_ours(c) -> Callable[[object], None]:
-            return lambda _: [manualplan_compile(m, rules, parser, c, lexicon) for m in manuals]
+    def run_seed(self, trees: list[list]) -> None:
+        for pm, ts in zip(self.parsed, trees):
+            seed_extract(pm.manual, pm.sentences, ts)
 
-        def e2e_seed(c) -> Callable[[object], None]:
-            return lambda _: [seed_end_to_end(m, parser, c) for m in manuals]
+    def run_segment(self, _: object) -> None:
+        for m in self.manuals:
+            segment(m.text, source=str(m.path))
 
-        cold = best_times({"ours": (e2e_ours(None), none), "seed": (e2e_seed(None), none)},
-                          args.e2e_repeat)
-        warm = best_times({"ours": (e2e_ours(cache), none), "seed": (e2e_seed(cache), none)},
-                          args.repeat)
+    def e2e_ours(self, cache: ParseCache | None) -> Callable[[object], None]:
+        return lambda _: [manualplan_compile(m, self.rules, self.parser, cache, self.lexicon)
+                          for m in self.manuals]
 
-        memory = None
-        if not args.no_memory:
-            memory = (peak_heap(run_ours, new_table),
-                      peak_heap(run_seed, lambda: nltk_trees(parsed)),
-                      peak_heap(e2e_ours(cache), none),
-                      peak_heap(e2e_seed(cache), none))
+    def e2e_seed(self, cache: ParseCache | None) -> Callable[[object], None]:
+        return lambda _: [seed_end_to_end(m, self.parser, cache) for m in self.manuals]
 
-        cache.close()
 
-    rate = lambda seconds: n_sentences / seconds  # noqa: E731
+def measure_quality(bench: Bench) -> tuple[dict[str, Plan], dict[str, Plan]]:
+    """Each tool's plans, one run on the same trees."""
+    table = bench.table()
+    ours = {pm.manual.name: manualplan_compile(pm.manual, bench.rules, table, None, bench.lexicon)
+            for pm in bench.parsed}
+    seed = {pm.manual.name: seed_extract(pm.manual, pm.sentences, trees)
+            for pm, trees in zip(bench.parsed, bench.nltk_trees())}
+    if table.unknown:
+        sys.exit(f"bench_compile: segmentation differs between runs; no tree for {table.unknown[0]!r}")
+    return ours, seed
+
+
+def gold_text2_plans(bench: Bench) -> tuple[dict[str, Plan], dict[str, Plan]] | None:
+    """Each tool's plan for Text 2 from the hand-bracketed trees (None without Text 2)."""
+    from manualplan.trees.ptb import read_tree_file
+
+    manual = next((m for m in bench.manuals if m.name == TEXT2), None)
+    if manual is None or not TEXT2_GOLD.exists():
+        return None
+    document = segment(manual.text, source=str(manual.path))
+    trees = read_tree_file(TEXT2_GOLD)
+    words = [s.words for s in document.sentences]
+    if [tuple(t.words()) for t in trees] != words:
+        sys.exit(f"{TEXT2_GOLD}: its leaves are not the tokens of {manual.path} "
+                 f"({len(trees)} trees for {len(words)} sentences, or a word differs)")
+    table = TreeTable(bench.parser.name, "gold", {w: ParseOutcome(t) for w, t in zip(words, trees)})
+    ours = manualplan_compile(manual, bench.rules, table, None, bench.lexicon)
+    seed = seed_extract(manual, [s.index for s in document.sentences], [t.to_nltk() for t in trees])
+    return {TEXT2: ours}, {TEXT2: seed}
+
+
+def measure_speed(bench: Bench, repeat: int, e2e_repeat: int) -> dict[str, dict[str, float]]:
+    none = lambda: None  # noqa: E731
+    return {
+        "stage": best_times({"ours": (bench.run_ours, bench.table),
+                             "seed": (bench.run_seed, bench.nltk_trees),
+                             "segment": (bench.run_segment, none),
+                             "convert": (lambda _: bench.nltk_trees(), none)}, repeat),
+        "cold": best_times({"ours": (bench.e2e_ours(None), none),
+                            "seed": (bench.e2e_seed(None), none)}, e2e_repeat),
+        "warm": best_times({"ours": (bench.e2e_ours(bench.cache), none),
+                            "seed": (bench.e2e_seed(bench.cache), none)}, repeat),
+    }
+
+
+def measure_memory(bench: Bench) -> tuple[int, int, int, int]:
+    none = lambda: None  # noqa: E731
+    return (peak_heap(bench.run_ours, bench.table), peak_heap(bench.run_seed, bench.nltk_trees),
+            peak_heap(bench.e2e_ours(bench.cache), none), peak_heap(bench.e2e_seed(bench.cache), none))
+
+
+def report(bench: Bench, ours_plans: dict[str, Plan], seed_plans: dict[str, Plan],
+           gold: tuple[dict[str, Plan], dict[str, Plan]] | None,
+           speed: dict[str, dict[str, float]], memory: tuple[int, ...] | None, verbose: bool) -> None:
+    ours_q, seed_q = quality(ours_plans, bench.manuals), quality(seed_plans, bench.manuals)
+    rate = lambda seconds: bench.sentences / seconds  # noqa: E731
     rows = [
         Row("step precision", ours_q.totals.precision, seed_q.totals.precision, ""),
         Row("step recall", ours_q.totals.recall, seed_q.totals.recall, ""),
         Row("step F1", ours_q.totals.f1, seed_q.totals.f1, ""),
+        Row(f"prohibitions found (of {sum(x.constraint_expected for x in ours_q.totals.scores)})",
+            sum(x.constraint_tp for x in ours_q.totals.scores),
+            sum(x.constraint_tp for x in seed_q.totals.scores), "count"),
     ]
     for judgement, what in (("keys", "action + object"), ("paper", "paper's judgement"),
                             ("attributes", "+ attributes")):
         if judgement in ours_q.text2_right:
             rows.append(Row(f"Text 2 sentences right ({what})", ours_q.text2_right[judgement],
                             seed_q.text2_right[judgement], "of 10"))
+    if gold:
+        text2 = [m for m in bench.manuals if m.name == TEXT2]
+        ours_g, seed_g = quality(gold[0], text2), quality(gold[1], text2)
+        for judgement, what in (("keys", "action + object"), ("paper", "paper's judgement")):
+            rows.append(Row(f"  on hand-bracketed trees ({what})", ours_g.text2_right[judgement],
+                            seed_g.text2_right[judgement], "of 10"))
+    stage, cold, warm = speed["stage"], speed["cold"], speed["warm"]
     rows += [
         Row("extraction, trees given", rate(stage["ours"]), rate(stage["seed"]), "sent/s"),
         Row("end to end, parse cache off", rate(cold["ours"]), rate(cold["seed"]), "sent/s"),
         Row("end to end, parse cache on (warm)", rate(warm["ours"]), rate(warm["seed"]), "sent/s"),
     ]
     if memory:
-        rows += [Row("peak heap, extraction (trees given)", memory[0], memory[1], "MiB", False),
-                 Row("peak heap, end to end (cache on)", memory[2], memory[3], "MiB", False)]
+        rows += [Row("peak heap, extraction (trees given)", memory[0], memory[1], "MiB"),
+                 Row("peak heap, end to end (cache on)", memory[2], memory[3], "MiB")]
     print_table(rows)
-    gold = sum(s.expected for s in ours_q.totals.scores)
-    print(f"\n{gold} expected steps; the paper's own run got {PAPER_TEXT2_RIGHT} of 10 Text 2 "
+    expected_steps = sum(s.expected for s in ours_q.totals.scores)
+    print(f"\n{expected_steps} expected steps; the paper's own run got {PAPER_TEXT2_RIGHT} of 10 Text 2 "
           "sentences right with the Stanford parser.")
     print(f"manualplan's extraction figure includes segmentation: {1e3 * stage['segment']:.1f} ms "
           f"of {1e3 * stage['ours']:.1f} ms ({rate(stage['ours'] - stage['segment']):,.0f} sent/s "
           f"without it); the seed gets nltk trees made before the clock "
           f"({1e3 * stage['convert']:.1f} ms to convert them all).")
     print(f"peak RSS of this process: {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MiB")
-    if args.verbose:
-        print_misses("manualplan", ours_plans, manuals)
-        print_misses("seed method", seed_plans, manuals)
+    if verbose:
+        print_misses("manualplan", ours_plans, bench.manuals)
+        print_misses("seed method", seed_plans, bench.manuals)
+        if gold:
+            text2 = [m for m in bench.manuals if m.name == TEXT2]
+            print_misses("manualplan on hand-bracketed Text 2", gold[0], text2)
+            print_misses("seed method on hand-bracketed Text 2", gold[1], text2)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = parse_args(argv)
+    global clock
+    clock = CLOCKS[args.clock]
+    manuals = tuple(load_manuals(args.manuals))
+    rules = load_rules(args.rules)
+    parser = get_parser(args.parser, **({"resources_dir": args.stanza_dir} if args.stanza_dir else {}))
+    with tempfile.TemporaryDirectory(prefix="bench-compile-") as tmp:
+        cache = ParseCache(Path(tmp) / "parses.sqlite3")
+        try:
+            start = time.perf_counter()
+            parsed = tuple(parse_manuals(manuals, parser, cache))   # also fills the private cache
+            bench = Bench(manuals, parsed, rules, load_lexicon(DEFAULT_LEXICON), parser, cache)
+            print(f"{len(manuals)} manuals, {bench.sentences} sentences, "
+                  f"{sum(len(w) for pm in parsed for w in pm.words)} tokens; parser {parser.name} "
+                  f"{parser.model}; first parse of all {time.perf_counter() - start:.1f} s wall "
+                  f"(model load and JIT included); times are {args.clock} time, best of {args.repeat}")
+            if args.breakdown:
+                print_breakdown(bench, args.repeat)
+                return 0
+            if args.profile:
+                profile_stage(bench.run_ours, bench.table(), args.profile_out)
+                return 0
+            ours_plans, seed_plans = measure_quality(bench)
+            gold = gold_text2_plans(bench)
+            speed = measure_speed(bench, args.repeat, args.e2e_repeat)
+            memory = None if args.no_memory else measure_memory(bench)
+        finally:
+            cache.close()
+    report(bench, ours_plans, seed_plans, gold, speed, memory, args.verbose)
     return 0
 
 
-class UntracedRules:
-    """The rule set run with trace=False, as a pipeline that shows no trace could."""
-
-    def __init__(self, rules):
-        self._rules = rules
-
-    def run(self, tree):
-        return self._rules.run(tree, trace=False)
-
-
-def print_breakdown(parsed: Sequence[ParsedManual], rules, lexicon,
-                    run_ours: Callable[[TreeTable], None], repeat: int) -> None:
+def print_breakdown(bench: Bench, repeat: int) -> None:
     """Where the trees-given stage spends its time, each part timed alone (best of `repeat`)."""
     from manualplan.plan.compiler import SentenceInput, compile_plan
 
-    table = lambda: fresh_table(parsed, "pcfg", "")  # noqa: E731
-    trees = lambda: [o.tree for o in table()._outcomes.values()]  # noqa: E731
-    results = [rules.run(t) for t in trees()]
+    parsed, rules, lexicon = bench.parsed, bench.rules, bench.lexicon
+    trees = lambda: [Tree(o.tree.to_nested()) for pm in parsed for o in pm.outcomes]  # noqa: E731
+    trees_now = trees()
+    results = [rules.run(t) for t in trees_now]         # what the compiler gets, made once
+    all_rules = [rule for stage in rules.stages for rule in stage.rules] * 100
 
-    def run_untraced(t: TreeTable) -> None:
+    def run_traced(t: TreeTable) -> None:
         for pm in parsed:
-            manualplan_compile(pm.manual, UntracedRules(rules), t, None, lexicon)
+            manualplan_compile(pm.manual, rules, t, None, lexicon, trace=True)
 
     def run_rules(trace: bool) -> Callable[[list], None]:
         return lambda ts: [rules.run(t, trace=trace) for t in ts]
@@ -426,27 +507,21 @@ def print_breakdown(parsed: Sequence[ParsedManual], rules, lexicon,
         for t, r in zip(trees_now, results):
             str(t), str(r.pruned) if r.pruned is not None else ""
 
-    def run_segment(_: object) -> None:
-        for pm in parsed:
-            segment(pm.manual.text, source=str(pm.manual.path))
-
     def run_rule_ids(_: object) -> None:
         for rule in all_rules:
             rule.id
 
-    trees_now = trees()
-    all_rules = [rule for stage in rules.stages for rule in stage.rules] * 100
     t = best_times({
-        "whole stage (compile_text, trees given)": (run_ours, table),
-        "  same, rules.run(trace=False)": (run_untraced, table),
+        "whole stage (compile_text, trees given)": (bench.run_ours, bench.table),
+        "  same, trace=True (compile --explain)": (run_traced, bench.table),
         "rules.run, trace on": (run_rules(True), trees),
         "rules.run, trace=False": (run_rules(False), trees),
         "compile_plan alone (records given)": (run_compiler, lambda: None),
         "  of which str(tree) + str(pruned)": (run_ptb, lambda: None),
-        "segment (text -> sentences)": (run_segment, lambda: None),
+        "segment (text -> sentences)": (bench.run_segment, lambda: None),
     }, repeat)
     ids = best_times({"ids": (run_rule_ids, lambda: None)}, repeat)["ids"] / len(all_rules)
-    n = sum(len(pm.sentences) for pm in parsed)
+    n = bench.sentences
     whole = t["whole stage (compile_text, trees given)"]
     print(f"\nwhere the extraction stage's time goes ({n} sentences, best of {repeat}):")
     for name, seconds in t.items():
@@ -454,6 +529,42 @@ def print_breakdown(parsed: Sequence[ParsedManual], rules, lexicon,
               f"{n / seconds:8,.0f} sent/s")
     print(f"  Rule.id (a Path built per call)              {1e6 * ids:8.2f} us a call "
           f"({sum(len(s.rules) for s in rules.stages)} rules)")
+    print_rule_costs(rules, trees_now, [r.pruned for r in results if r.pruned is not None], repeat)
+
+
+def print_rule_costs(rules, trees: Sequence[Tree], pruned: Sequence[Tree], repeat: int) -> None:
+    """Each rule's pattern matched alone over the trees it sees in a run (surgery rules: the
+    parses; emit rules: the pruned trees), per-tree caches already built: the matching cost."""
+    def match_all(pattern, over):
+        def run(_: object) -> None:
+            for tree in over:
+                for _match in pattern.matches(tree):
+                    pass
+        return run
+
+    runs, counts = {}, {}
+    for stage in rules.stages:
+        over = trees if stage.kind == "surgery" else pruned
+        for rule in stage.rules:
+            match_all(rule.pattern, over)(None)             # builds the per-tree caches
+            runs[rule.id] = (match_all(rule.pattern, over), lambda: None)
+            counts[rule.id] = sum(1 for tree in over for _ in rule.pattern.matches(tree))
+    def match_every_rule(over: tuple[list[Tree], list[Tree]]) -> None:
+        for stage in rules.stages:
+            for rule in stage.rules:
+                match_all(rule.pattern, over[stage.kind != "surgery"])(None)
+
+    fresh = lambda ts: [Tree(t.to_nested()) for t in ts]  # noqa: E731
+    every = best_times({"cold": (match_every_rule, lambda: (fresh(trees), fresh(pruned))),
+                        "warm": (match_every_rule, lambda: (trees, pruned))}, repeat)
+    t = best_times(runs, repeat)
+    total = sum(t.values())
+    print(f"\nevery rule's pattern matched over the trees it sees: {1e3 * every['cold']:.1f} ms on "
+          f"fresh trees, {1e3 * every['warm']:.1f} ms with the per-tree caches already built")
+    print(f"matching alone, per rule (warm trees; {1e3 * total:.1f} ms in all):")
+    for rule_id, seconds in sorted(t.items(), key=lambda kv: -kv[1]):
+        print(f"  {rule_id:<48} {1e3 * seconds:8.2f} ms  {100 * seconds / total:5.1f} %  "
+              f"{counts[rule_id]:5d} matches")
 
 
 def profile_stage(run: Callable[[object], None], arg: object, out: Path | None) -> None:
@@ -471,4 +582,9 @@ def profile_stage(run: Callable[[object], None], arg: object, out: Path | None) 
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    from manualplan.errors import ManualplanError
+    try:
+        raise SystemExit(main())
+    except ManualplanError as e:        # a bad rules dir or manual: the message, no traceback
+        print(f"bench_compile: {e}", file=sys.stderr)
+        raise SystemExit(2) from None

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import cProfile
-import os
 import pstats
 import sys
 import time
@@ -204,6 +203,10 @@ def main() -> int:
     print("\nagreement:", "all tools found the same nodes" if not notes else "")
     for note in notes:
         print("  " + note)
+    if any("pytregex on" in note for note in notes):
+        print("  why pytregex differs: its basic category cuts a label only at '-', Stanford's "
+              "at the first of -=|#^~_[ (so @NP misses NP=2, and `-NONE-` becomes ''); its "
+              "head rules work on those categories too. We follow Stanford.")
     return 0
 
 

@@ -20,6 +20,8 @@ Where the paper is silent, the simplest reading is taken, and said here:
 - "the top-level VP" is the shallowest VP (the leftmost on a tie), so a VP inside an SBAR before
   the main clause ("If it is on, press...") is not taken for it.
 - a verb's siblings are those after it ("its following noun").
+- every VB* leaf of the VP counts, participles too ("filtered or bottled water" tagged VBN gives
+  two more actions): the algorithm loops over "each verb_leaf_node found in VP_subtree".
 - labels are compared exactly, as a Tregex label without `@`: `S-ADV` is not `S`.
 It works on nltk trees (the method used Stanford's); `to_plan` turns its pairs into a
 manualplan Plan so that both tools are scored by the same `manualplan.plan.evaluate`.

@@ -7,6 +7,7 @@ never shows a traceback for one of these.
 
 from __future__ import annotations
 
+import unicodedata
 from dataclasses import dataclass
 
 
@@ -14,6 +15,12 @@ class ManualplanError(Exception):
     """An error caused by the user's input, reported without a traceback."""
 
     exit_code = 2
+
+
+class ManualplanWarning(UserWarning):
+    """Something the user should hear about that does not stop the run (an unusable parse
+    cache). The CLI prints these as `manualplan CMD: warning: message`, without Python's
+    file:line and source excerpt."""
 
 
 @dataclass(frozen=True)
@@ -43,7 +50,20 @@ def caret_excerpt(text: str, line: int, column: int) -> str:
     if not 1 <= line <= len(lines):
         return ""
     shown = lines[line - 1].rstrip("\r").expandtabs(1)
-    return f"    {shown}\n    {' ' * (column - 1)}^"
+    return f"    {shown}\n    {' ' * display_width(shown[:column - 1])}^"
+
+
+def display_width(text: str) -> int:
+    """Terminal columns `text` takes: wide (CJK, full-width) characters count two, combining
+    marks and zero-width characters none, so a caret lines up under the character it marks."""
+    if text.isascii():
+        return len(text)
+    width = 0
+    for ch in text:
+        if unicodedata.combining(ch) or unicodedata.category(ch) in ("Mn", "Me", "Cf"):
+            continue
+        width += 2 if unicodedata.east_asian_width(ch) in ("W", "F") else 1
+    return width
 
 
 class SourceError(ManualplanError):

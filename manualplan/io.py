@@ -27,3 +27,16 @@ def read_text(path: str | Path) -> str:
             f"{p}: not valid UTF-8 (byte 0x{data[e.start]:02x} at offset {e.start}); "
             "save the file as UTF-8") from None
     return text
+
+
+def write_text(path: str | Path, text: str) -> None:
+    """Write `text` to `path` as UTF-8; a clear error if it cannot be written."""
+    p = Path(path)
+    try:
+        p.write_text(text, encoding="utf-8")
+    except FileNotFoundError:
+        raise ManualplanError(f"{p}: cannot write: no such directory {str(p.parent)!r}") from None
+    except IsADirectoryError:
+        raise ManualplanError(f"{p}: cannot write: is a directory") from None
+    except OSError as e:
+        raise ManualplanError(f"{p}: cannot write: {e.strerror}") from None

@@ -346,11 +346,11 @@ def thermos_pot() -> Model:
     lid = Link(
         "lid", (Part("lid_cap", Cylinder(0.1, 0.03, (-0.1, 0.0, 0.015), collision_sides=16), WHITE),
                 span_box("lid_tab", (-0.25, -0.19), (-0.025, 0.025), (0.0, 0.015), GREY)),
-        0.2, xyz=(0.1, 0.0, 0.3),
+        0.2, xyz=(0.1, 0.0, 0.3), com_override=(0.0, 0.0, 0.0),   # a detent: it stays open
         frames=(Frame("lid_handle", (-0.235, 0.0, 0.0075), PINCH_RPY),))
     lock, lock_joint = button("lock_unlock_key", "body", panel_face, 0.035, 0.245, AMBER)
     push, push_joint = button("push_key", "body", panel_face, -0.035, 0.245, BLUE)
-    lid_hinge = Joint("lid_hinge", "revolute", "body", "lid", (0.0, 1.0, 0.0), 0.0, 1.8, 0.05)
+    lid_hinge = Joint("lid_hinge", "revolute", "body", "lid", (0.0, 1.0, 0.0), 0.0, 1.8, 0.3)
     return Model("thermos_pot", "An electric water thermos pot: Lock/Unlock and Push keys, spout, lid.",
                  (body, lid, lock, push), (lid_hinge, lock_joint, push_joint))
 
@@ -389,19 +389,20 @@ def kcup() -> Model:
 def coffee_maker() -> Model:
     # Footprint x in [-0.17, 0.13], y in [-0.12, 0.12]. A base plate with the drip tray at the
     # front; a column at the back holding the hot water tank (cover on top); a head over the
-    # tray with the K-Cup housing (an open-topped 70 mm square pocket, 50 mm deep) under the
-    # front facing. Kept low (cover hinge 0.29 m up) so the PR2 can push the open cover shut.
+    # tray with the K-Cup housing (an open-topped pocket, 50 mm deep, 100 mm square: room for
+    # the PR2's fingertips beside a 50 mm pod) under the front facing. Kept low (cover hinge
+    # 0.29 m up) so the PR2 can push the open cover shut.
     head = (0.165, 0.245)                 # the head's bottom and top
     column_top = 0.29
     body = Link(
         "body",
         (span_box("base_plate", (-0.17, 0.13), (-0.12, 0.12), (0.0, 0.03), DARK),
          span_box("column", (-0.03, 0.13), (-0.12, 0.12), (0.03, column_top), DARK),
-         span_box("head_front", (-0.17, -0.135), (-0.12, 0.12), head, DARK),
-         span_box("head_back", (-0.065, -0.03), (-0.12, 0.12), head, DARK),
-         span_box("head_left", (-0.135, -0.065), (0.035, 0.12), head, DARK),
-         span_box("head_right", (-0.135, -0.065), (-0.12, -0.035), head, DARK),
-         span_box("housing_floor", (-0.135, -0.065), (-0.035, 0.035), (head[0], head[1] - 0.05),
+         span_box("head_front", (-0.17, -0.15), (-0.12, 0.12), head, DARK),
+         span_box("head_back", (-0.05, -0.03), (-0.12, 0.12), head, DARK),
+         span_box("head_left", (-0.15, -0.05), (0.05, 0.12), head, DARK),
+         span_box("head_right", (-0.15, -0.05), (-0.12, -0.05), head, DARK),
+         span_box("housing_floor", (-0.15, -0.05), (-0.05, 0.05), (head[0], head[1] - 0.05),
                   GREY)),
         4.0,
         frames=(Frame("kcup_housing", (-0.1, 0.0, head[1] - 0.05)),
@@ -411,16 +412,18 @@ def coffee_maker() -> Model:
         0.2, frames=(Frame("dispense_area", (-0.1, 0.0, 0.045)),))
     tray_weld = Joint("drip_tray_mount", "fixed", "body", "drip_tray")
     # The facing and the tank cover are counterweighted (centre of mass on the hinge line) and
-    # damped, like friction hinges: they stay where the robot leaves them.
+    # damped, like friction hinges: they stay where the robot leaves them. The raised facing
+    # is damped hard (2 N·m·s/rad): at 0.3 the arm, passing it on its way to the K-Cup,
+    # knocked it shut.
     facing_hinge_at = (-0.03, 0.0, head[1] + 0.02)
     facing = Link(
         "front_facing",
-        (Part("facing_plate", Box((0.14, 0.24, 0.02), (-0.07, 0.0, -0.01)), GREY),
+        (Part("facing_plate", Box((0.14, 0.14, 0.02), (-0.07, 0.0, -0.01)), GREY),
          Part("facing_handle", Box((0.025, 0.08, 0.02), (-0.1525, 0.0, -0.01)), GREY)),
         0.3, xyz=facing_hinge_at, com_override=(0.0, 0.0, 0.0),
         frames=(Frame("facing_handle_grasp", (-0.155, 0.0, -0.01), PINCH_RPY),))
     facing_hinge = Joint("front_facing_hinge", "revolute", "body", "front_facing",
-                         (0.0, 1.0, 0.0), 0.0, 1.45, 0.3)
+                         (0.0, 1.0, 0.0), 0.0, 1.5, 2.0)
     # The tank cover is hinged at its front edge (set 3 cm behind the facing's hinge, so the
     # two clear each other when both are up): open, its top faces the robot, which closes it
     # by pushing that face forward and down.
@@ -434,8 +437,10 @@ def coffee_maker() -> Model:
                 Frame("tank_cover_push_point", (0.05, 0.0, 0.015), TOP_GRASP_RPY)))
     cover_hinge = Joint("tank_cover_hinge", "revolute", "body", "tank_cover",
                         (0.0, -1.0, 0.0), 0.0, 1.3, 0.3)
-    brew, brew_joint = button("brew_button", "body", -0.17, -0.085, head[0] + 0.04, BLUE)
-    marking, marking_joint = button("water_marking_button", "body", -0.17, 0.085, head[0] + 0.04,
+    # The buttons sit low on the head's front, beside the facing (0.14 m wide), so a
+    # fingertip pressing one clears the facing and its handle.
+    brew, brew_joint = button("brew_button", "body", -0.17, -0.095, head[0] + 0.03, BLUE)
+    marking, marking_joint = button("water_marking_button", "body", -0.17, 0.095, head[0] + 0.03,
                                     AMBER)
     return Model(
         "coffee_maker",

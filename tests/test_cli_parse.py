@@ -193,7 +193,7 @@ def test_console_script_reports_empty_file_without_traceback(tmp_path):
     result = subprocess.run([sys.executable, "-m", "manualplan.cli.main", "parse", str(path)],
                             capture_output=True, text=True, timeout=60)
     assert result.returncode == 2
-    assert result.stderr.strip() == f"manualplan parse: error: no sentences in {path}"
+    assert result.stderr.strip() == f"manualplan parse: error: no sentences in {path}: the file is empty"
 
 
 def _real_parser_or_skip():

@@ -57,14 +57,14 @@ def test_explain_shows_trees_and_rules(capsys):
     assert "step 2.1: place cup  <- 30-extract.rules:" in out
 
 
-def test_no_steps_is_exit_zero_with_a_diagnostic(tmp_path, capsys):
+def test_an_empty_manual_is_an_error_not_an_empty_plan(tmp_path, capsys):
+    # The standards: an empty file is bad input (exit 2, a message), never a plan that looks
+    # like success. A manual with sentences but no steps is a plan (next test).
     manual = tmp_path / "empty.txt"
     manual.write_text("", encoding="utf-8")
-    code, out, _ = run(capsys, "compile", str(manual), "--format", "json")
-    assert code == 0
-    plan = json.loads(out)
-    assert plan["steps"] == []
-    assert any("no steps" in d["message"] for d in plan["diagnostics"])
+    code, out, err = run(capsys, "compile", str(manual), "--format", "json")
+    assert code == 2 and out == ""
+    assert f"no sentences in {manual}: the file is empty" in err
 
 
 def test_declarative_text_gives_no_steps_and_says_so(tmp_path, capsys):

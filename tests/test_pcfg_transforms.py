@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from manualplan.parse.pcfg.annotate import annotate, base_label, deannotate
-from manualplan.parse.pcfg.binarize import binarize, unbinarize
+from manualplan.parse.pcfg.binarize import binarize, binarize_head_outward, head_index, unbinarize
 from manualplan.parse.pcfg.corpus import clean_label, normalize_root, preprocess_wsj
 from manualplan.parse.pcfg.signatures import signature
 from manualplan.trees import Tree
@@ -44,13 +44,31 @@ def test_binarize_h2_exact_shape():
     assert Tree(binarize(tree, 1)).to_ptb() == "(X (A a) (@X|A (B b) (@X|B (C c) (D d))))"
 
 
+BINARIZERS = {
+    "left-to-right": binarize,
+    "head-outward": binarize_head_outward,
+    "head-outward+head": lambda tree, h: binarize_head_outward(tree, h, keep_head=True),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BINARIZERS))
 @pytest.mark.parametrize("h", [0, 1, 2, 3])
-def test_binarize_round_trip_and_is_binary(wsj_sample, h):
+def test_binarize_round_trip_and_is_binary(wsj_sample, h, name):
     for tree in wsj_sample + [nested(t) for t in TREES]:
-        binary = binarize(tree, h)
+        binary = BINARIZERS[name](tree, h)
         t = Tree(binary)
         assert all(len(k) <= 2 for k in t.children)
         assert Tree(unbinarize(binary)) == Tree(tree)
+
+
+def test_head_outward_shape():
+    tree = nested("(NP (DT the) (JJ big) (NN cup) (PP (IN of) (NP (NN tea))))")
+    assert head_index("NP^S~V", ["DT^NP", "JJ^NP", "NN^NP", "PP^NP"]) == 2
+    assert head_index("VP", ["VB", "NP", "PP"]) == 0
+    assert head_index("PP", ["ADVP", "IN", "NP"]) == 1
+    # head (NN cup) first, then its right sibling, then the left ones nearest first
+    assert Tree(binarize_head_outward(tree, 1, keep_head=True)).to_ptb() == (
+        "(NP (DT the) (@NP|NN__JJ (JJ big) (@NP|NN__PP (NN cup) (PP (IN of) (NP (NN tea))))))")
 
 
 def test_annotation_round_trip(wsj_sample):

@@ -59,6 +59,21 @@ def test_figure_3_matches_the_paper_text():
     assert squash(figure) == squash(FIGURE_3)
 
 
+def test_text_1_gives_the_papers_table_1():
+    """Table 1 (two-noun objects), on the trees manualplan's parser gives for Text 1."""
+    text_1 = [
+        "(ROOT (S (VP (VB Press) (NP (DT the) (`` ``) (NNP Lock/Unlock) ('' '') (NN key)) "
+        "(ADVP (RB once))) (. .)))",
+        "(ROOT (S (VP (VP (VB Place) (NP (DT a) (NN cup)) (S (VP (TO to) (VP (VB fill) (PP (IN with) "
+        "(NP (JJ hot) (NN water))) (PP (ADVP (RB just)) (IN beneath) (NP (DT the) (NN spout))))))) "
+        "(CC and) (VP (VB press) (NP (DT the) (`` ``) (NNP Push) ('' '') (NN key)))) (. .)))",
+    ]
+    assert [pairs(t) for t in text_1] == [
+        [("Press", ("Lock/Unlock", "key"))],
+        [("Place", ("cup",)), ("press", ("Push", "key"))],
+    ]
+
+
 def test_two_noun_improvement_keeps_the_last_two_nouns():
     tree = "(ROOT (S (VP (VB Place) (NP (DT a) (NN coffee) (NN cup)) (PP (IN in) (NP (DT the) (NN area))))))"
     assert pairs(tree) == [("Place", ("coffee", "cup"))]
@@ -99,3 +114,69 @@ def test_to_plan_is_scored_by_manualplan_evaluator():
     score = score_plan("fig3", plan, expected)
     assert (score.true_positives, score.predicted, score.expected) == (2, 2, 3)
     assert score.missing == ((2, "pick", "cup"),)
+
+
+# -- how benchmarks/bench_compile.py counts Text 2 sentences right -----------------------------
+
+def _bench():
+    spec = importlib.util.spec_from_file_location("bench_compile", REPO / "benchmarks" / "bench_compile.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault("bench_compile", module)
+    spec.loader.exec_module(module)
+    return module
+
+
+EXPECTED = {
+    "steps": [{"sentence": 1, "action": "plug", "object": None,
+               "location": {"relation": "into", "object": "outlet"}}],
+    "constraints": [{"sentence": 2, "action": "remove", "object": "lid"}],
+}
+
+
+def test_plug_outlet_is_right_only_under_the_papers_judgement():
+    bench = _bench()
+    plan = seed.to_plan([(1, pairs_of("(ROOT (S (VP (VB plug) (PP (IN into) (NP (NN outlet))))))"))], "t")
+    assert bench.sentences_right(plan, EXPECTED, range(1, 2), "keys") == 0
+    assert bench.sentences_right(plan, EXPECTED, range(1, 2), "paper") == 1
+    assert bench.sentences_right(plan, EXPECTED, range(1, 2), "attributes") == 0
+
+
+def test_a_prohibition_read_as_steps_is_wrong_and_as_a_constraint_right():
+    from manualplan.plan.model import Constraint, ObjectRef, Plan
+
+    bench = _bench()
+    tree = "(ROOT (S (VP (VB Do) (RB not) (VP (VB remove) (NP (DT the) (NN lid))))))"
+    as_steps = seed.to_plan([(2, pairs_of(tree))], "t")
+    assert [s.action for s in as_steps.steps] == ["do", "remove"]
+    assert bench.sentences_right(as_steps, EXPECTED, range(2, 3), "paper") == 0
+    forbidden = Plan("t", None, (), constraints=(Constraint(2, "forbid", "remove", ObjectRef("lid")),))
+    assert bench.sentences_right(forbidden, EXPECTED, range(2, 3), "keys") == 1
+
+
+def pairs_of(ptb: str):
+    return seed.extract_from_tree(Tree.fromstring(ptb))
+
+
+def test_hand_bracketed_text_2_has_one_tree_per_sentence_of_the_manual():
+    from manualplan.text import segment
+    from manualplan.trees.ptb import read_tree_file
+
+    manual = REPO / "tests" / "data" / "manuals" / "paper_text2.txt"
+    document = segment(manual.read_text(encoding="utf-8"), source=str(manual))
+    trees = read_tree_file(REPO / "benchmarks" / "data" / "paper_text2.gold.ptb")
+    assert [tuple(t.words()) for t in trees] == [s.words for s in document.sentences]
+
+
+def test_hand_bracketed_text_2_gives_the_seed_the_papers_pairs_where_the_parse_was_right():
+    from manualplan.trees.ptb import read_tree_file
+
+    trees = read_tree_file(REPO / "benchmarks" / "data" / "paper_text2.gold.ptb")
+    got = {i: [(p.action, p.head) for p in seed.extract_from_tree(t.to_nltk(), keep=1)]
+           for i, t in enumerate(trees, 1)}
+    # Table 2's pairs for the sentences the paper's run got right (1, 4, 8, 9, 10; and 7, but
+    # these trees tag "filtered or bottled" VBN, which the method takes for two more verbs)
+    assert got[1] == [("Place", "Brewer"), ("remove", "sheet"), ("plug", "outlet")]
+    assert got[4] == [("Place", "K-Cup")]
+    assert got[8] == [("Close", "cover")]
+    assert got[9] == [("Place", "cup")]
+    assert got[10] == [("Press", "button")]

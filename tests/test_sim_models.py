@@ -90,8 +90,9 @@ def test_a_light_touch_does_not_press_a_key():
 
 @pytest.mark.parametrize("world_name, element_name, effort", [
     ("test_hinge", "door", 1.5),
-    ("test_lift", "front facing", 1.0),
+    ("test_lift", "front facing", 3.0),        # damped hard: a passing arm cannot knock it
     ("test_lift", "Hot Water Tank cover", 1.0),
+    ("thermos_pot", "lid", 0.5),
 ])
 def test_hinges_open_to_their_limit_and_stay_where_left(world_name, element_name, effort):
     bench = Bench(world_name)

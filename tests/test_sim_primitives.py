@@ -108,14 +108,14 @@ def test_pick_lifts_the_cup_and_place_sets_it_down_in_the_region(pick_world):
     assert region.contains(ex.station.body_pose(cup).translation())
 
 
-def test_open_then_close_the_door(hinge_world):
-    door = hinge_world.world.element("door").hinge
-    opened = only(hinge_world.run(plan_of(step("open", "door"))))
-    assert opened.status is Status.DONE, opened.reason
-    assert opened.effect.measured["final"] >= door.open_threshold
-    closed = only(hinge_world.run(plan_of(step("close", "door"))))
+def test_close_the_open_tank_cover_by_pushing_it():
+    ex = executor_for("coffee_maker")
+    cover = ex.world.element("Hot Water Tank cover").hinge
+    closed = only(ex.run(plan_of(step("close", "cover", ["Hot", "Water", "Tank"]))))
     assert closed.status is Status.DONE, closed.reason
-    assert closed.effect.measured["final"] <= door.closed_threshold
+    m = closed.effect.measured
+    assert m["start"] >= cover.open_threshold          # it really started open
+    assert m["final"] <= cover.closed_threshold and m["by"] == "push"
 
 
 def test_turn_the_knob(hinge_world):

@@ -78,17 +78,55 @@ def test_missing_references_names_what_the_plant_lacks():
     assert "element 'Push key': no joint thermos_pot::push_key_joint" in missing
 
 
-def test_models_on_disk_are_what_the_generator_writes():
-    spec = importlib.util.spec_from_file_location("build_models", ROOT / "models" / "build_models.py")
-    build_models = importlib.util.module_from_spec(spec)
-    sys.modules["build_models"] = build_models    # dataclasses look their module up
+def models_script(name: str):
+    """A script in models/ (not a package) imported by path."""
+    spec = importlib.util.spec_from_file_location(name, ROOT / "models" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module       # dataclasses look their module up while it executes
     try:
-        spec.loader.exec_module(build_models)
+        spec.loader.exec_module(module)
     finally:
-        del sys.modules["build_models"]
+        del sys.modules[name]
+    return module
+
+
+def test_models_on_disk_are_what_the_generator_writes():
+    build_models = models_script("build_models")
     for name, text in build_models.rendered().items():
         assert (ROOT / "models" / name).read_text(encoding="utf-8") == text, (
             f"models/{name} is stale: run python models/build_models.py")
+
+
+def shared_drake_models() -> Path | None:
+    import os
+    chosen = os.environ.get("MANUALPLAN_DRAKE_MODELS") or ROOT.parent / "shared" / "drake_models"
+    path = Path(chosen)
+    return path if (path / "pr2_description" / "urdf" / "pr2_simplified.urdf").is_file() else None
+
+
+# Where the acceptance texts set objects down (Text 1 step 2, Text 2 steps 4 and 9).
+PLACES = {"thermos_pot": [("cup", "beneath_spout")],
+          "coffee_maker": [("K-Cup", "kcup_housing"), ("coffee cup", "dispense_area")]}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("world_name", ["thermos_pot", "coffee_maker", "microwave",
+                                        "test_unreachable"])
+def test_every_affordance_is_within_the_pr2s_reach(world_name, monkeypatch):
+    drake_models = shared_drake_models()
+    if drake_models is None:
+        pytest.skip("no local drake_models with the PR2 (../shared/drake_models)")
+    monkeypatch.setenv("MANUALPLAN_DRAKE_MODELS", str(drake_models))
+    outcomes = models_script("check_reach").check(
+        str(ROOT / "worlds" / f"{world_name}.yaml"), required_only=True,
+        required_places=PLACES.get(world_name, ()))
+    required = [o for o in outcomes if o.probe.required]
+    assert required
+    assert {o.probe.place for o in required if o.probe.place} == set(PLACES.get(world_name, ()))
+    if world_name == "test_unreachable":
+        assert not any(o.ok for o in required)
+    else:
+        assert [(o.probe.label, o.message) for o in required if not o.ok] == []
 
 
 def test_robot_start_comes_from_the_manifest():

@@ -35,6 +35,8 @@ CLOSED_TAG_WORDS = {
 # Preterminals that may stand directly under a VP; anything else belongs in a phrase.
 VP_TAGS = {"VB", "VBD", "VBG", "VBN", "VBP", "VBZ", "MD", "TO", "RB", "CC", ",", ":", "``", "''",
            "-LRB-", "-RRB-", "."}
+# Heads of a base noun phrase; a PP never sits beside them in the same NP.
+NOMINAL_TAGS = {"NN", "NNS", "NNP", "NNPS", "CD", "PRP"}
 # Base-form verbs that take a bare VP complement ("Do not remove", "Be sure", "Go get").
 VB_TAKING_VP = {"do", "be", "have", "go", "come", "help", "get"}
 # Words whose tag is fixed in PTB, whatever their position.
@@ -101,6 +103,10 @@ def tree_problems(tree: Tree) -> list[str]:
                     a == "CD" and b == "CC" for a, b in zip(
                         [labels[k] for k in kids], [labels[k] for k in kids[1:]])):
                 problems.append("coordinated numbers must be a QP: (NP (QP (CD 2) (CC or) (CD 3)) (NNS times))")
+            if label == "NP" and any(labels[k] == "PP" for k in kids) and any(
+                    labels[k] in NOMINAL_TAGS for k in kids):
+                problems.append("a PP modifies a whole noun phrase: "
+                                "(NP (NP (DT a) (NN bowl)) (PP (IN of) (NP ...))), not a flat NP")
             if label == "VP":
                 stray = [labels[k] for k in kids if labels[k] in POS_TAGS and labels[k] not in VP_TAGS]
                 if stray:
@@ -302,6 +308,8 @@ def test_test_split_covers_construction(name, test_split, train):
     ("(ROOT (S (NP (PRP It)) (VP (VBZ stops) (CC and) (NP (DT a) (NN light)) (VP (VBZ flashes))) (. .)))",
      "own subject"),
     ("(ROOT (S (VP (VB Dispose) (PP (IN of) (NP (PRP it))) (ADVP (RB properly))) (. .)))", None),
+    ("(ROOT (S (VP (VB Add) (NP (DT a) (NN drop) (PP (IN of) (NP (NN oil))))) (. .)))", "flat NP"),
+    ("(ROOT (S (VP (VB Add) (NP (NP (DT a) (NN drop)) (PP (IN of) (NP (NN oil))))) (. .)))", None),
     ("(ROOT (S (VP (VB Never) (VP (VB touch) (NP (PRP it)))) (. .)))", "must be tagged RB"),
 ])
 def test_validator_catches(bad, expected):

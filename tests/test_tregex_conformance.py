@@ -54,6 +54,10 @@ def test_tregex_case(case):
     p = compile_pattern(c["pattern"])
     got = [t.to_ptb(m.node) for t in trees for m in p.matches(t)]
     assert got == expected
+    for t in trees:  # the shortcut entry points agree with the full enumeration
+        ms = list(p.matches(t))
+        assert p.first_match(t) == (ms[0] if ms else None)
+        assert p.matching_nodes(t) == sorted({m.node for m in ms})
 
 
 def test_cases_are_there():

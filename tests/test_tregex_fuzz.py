@@ -32,13 +32,16 @@ def _check_pattern(text: str) -> None:
         assert e.line >= 1 and e.column >= 1
         assert str(e).startswith("<pattern>:")
         return
-    # A pattern that compiles must also run.
-    for m in p.matches(TREE):
+    # A pattern that compiles must also run, and its entry points must agree.
+    matches = list(p.matches(TREE))
+    for m in matches:
         assert 0 <= m.node < len(TREE)
         assert set(m.names) <= p.names
+    assert p.first_match(TREE) == (matches[0] if matches else None)
+    assert p.matching_nodes(TREE) == sorted({m.node for m in matches})
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=800, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.text(alphabet=st.sampled_from(list("<>=!?@|&$.,:;#%~_/()[]{} \nNPVabx0123-+*\\")), max_size=40))
 def test_random_pattern_text(text):
     _check_pattern(text)
@@ -50,7 +53,7 @@ def test_random_unicode_pattern_text(text):
     _check_pattern(text)
 
 
-@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=1000, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.sampled_from(VALID), st.lists(st.tuples(st.integers(0, 60), st.integers(0, 3),
                                                   st.sampled_from(PIECES)), max_size=4))
 def test_mutated_valid_patterns(base, edits):

@@ -8,10 +8,10 @@ import json
 import pytest
 
 from manualplan.cli.main import main
-from manualplan.errors import ManualplanError, SourceError
+from manualplan.errors import SourceError
 from manualplan.rules.matcher import Match, compile_ast, compile_pattern
-from manualplan.rules.pattern_ast import (And, Description, NodePattern, PatternAST, RelatedTo,
-                                          parse_pattern, pattern_from_lark, _parser)
+from manualplan.rules.pattern_ast import (NodePattern, PatternAST, RelatedTo, _parser, parse_pattern,
+                                          pattern_from_lark)
 from manualplan.trees import Tree
 from manualplan.trees.heads import head_child, head_word
 from manualplan.trees.labels import basic_category
@@ -84,7 +84,8 @@ def test_collins_heads():
     ("NP !< NN=x", 10, "under negation"),
     ("NP <0 NN", 4, "start at 1"),
     ("", 1, "empty pattern"),
-    ("NP ) NN", 4, "unexpected"),
+    ("NP ) NN", 4, "unbalanced ')': no '(' is open"),
+    ("NP < (NN < VB]", 14, "unbalanced"),
     ("NP < ~q", 7, "not declared"),
 ])
 def test_errors_point_at_the_problem(text, column, fragment):

@@ -109,8 +109,10 @@ def test_unknown_node_is_an_error_at_the_name():
     with pytest.raises(SourceError) as info:
         compile_surgery(compile_pattern("NP=a"), ops, name="r.rules:drop")
     message = str(info.value)
-    assert message.startswith("r.rules:4:30: error: r.rules:drop:")
-    assert "'b'" in message and "its names: a" in message
+    # The position says where; the message says what, once (no second "r.rules:drop:").
+    assert message.startswith("r.rules:4:30: error: the operation uses the node 'b', ")
+    assert message.count("r.rules") == 1
+    assert "expected one of the pattern's names: a" in message
 
 
 @pytest.mark.parametrize("operation, bad", [

@@ -16,7 +16,7 @@ directives:
 - add_weld:
     parent: counter::top_surface
     child: coffee_maker::body
-    X_PC: {translation: [-0.11, -0.1, 0.0]}
+    X_PC: {translation: [-0.05, -0.1, 0.0]}
 - add_model:
     name: kcup
     file: package://manualplan/models/kcup.sdf
@@ -33,7 +33,7 @@ manualplan:
   regions:
     kcup_housing:
       frame: coffee_maker::kcup_housing
-      size: [0.024, 0.024, 0.02]
+      size: [0.05, 0.05, 0.02]
     dispense_area:
       frame: coffee_maker::dispense_area
       size: [0.03, 0.03, 0.03]
@@ -59,7 +59,7 @@ manualplan:
     body: front_facing
     lift:
       joint: front_facing_hinge
-      up_threshold: 1.1
+      up_threshold: 1.3
       down_threshold: 0.05
       handle: {frame: facing_handle_grasp, approach: [1, 0, 0]}
   - name: K-Cup Assembly Housing

@@ -15,7 +15,7 @@ directives:
 - add_weld:
     parent: counter::top_surface
     child: coffee_maker::body
-    X_PC: {translation: [-0.11, -0.1, 0.0]}
+    X_PC: {translation: [-0.05, -0.1, 0.0]}
 - add_model:
     name: kcup
     file: package://manualplan/models/kcup.sdf
@@ -28,7 +28,7 @@ manualplan:
   regions:
     kcup_housing:
       frame: coffee_maker::kcup_housing
-      size: [0.024, 0.024, 0.02]
+      size: [0.05, 0.05, 0.02]
   elements:
   - name: front facing
     aliases: [facing]
@@ -37,7 +37,7 @@ manualplan:
     body: front_facing
     lift:
       joint: front_facing_hinge
-      up_threshold: 1.1
+      up_threshold: 1.3
       down_threshold: 0.05
       handle: {frame: facing_handle_grasp, approach: [1, 0, 0]}
   - name: K-Cup Assembly Housing

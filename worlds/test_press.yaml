@@ -13,7 +13,7 @@ directives:
 - add_weld:
     parent: counter::top_surface
     child: thermos_pot::body
-    X_PC: {translation: [0.0, -0.1, 0.0]}
+    X_PC: {translation: [0.02, -0.1, 0.0]}
 
 manualplan:
   robot:

@@ -25,6 +25,7 @@ def add_parser(sub) -> None:
 def run(args: argparse.Namespace) -> int:
     from manualplan.cli.parse import no_sentences_message
     from manualplan.errors import ManualplanError
+    from manualplan.io import read_text, write_text
     from manualplan.plan.pipeline import compile_file
 
     options = {"resources_dir": args.stanza_dir} if args.parser == "stanza" and args.stanza_dir else {}
@@ -33,19 +34,18 @@ def run(args: argparse.Namespace) -> int:
                            trace=args.explain)
     plan = outcome.plan
     if not plan.sentences:      # an empty plan from an empty file would look like success
-        raise ManualplanError(no_sentences_message(args.file, plan.title))
+        raise ManualplanError(no_sentences_message(args.file, plan.title, read_text(args.file)))
     if args.format == "json":
         text = json.dumps(plan.to_json(), indent=2, ensure_ascii=False) + "\n"
     elif args.format == "yaml":
         import yaml
         text = yaml.safe_dump(plan.to_json(), sort_keys=False, allow_unicode=True, width=100)
     else:
-        text = render_table(plan)
+        text = render_table(plan, read_text(args.file))
     if args.explain:
         text = render_explanation(outcome) + "\n" + text
     if args.output:
-        from pathlib import Path
-        Path(args.output).write_text(text, encoding="utf-8")
+        write_text(args.output, text)
     else:
         sys.stdout.write(text)
     return 1 if any(d.severity == "error" for d in plan.diagnostics) else 0
@@ -55,8 +55,12 @@ def _object_text(obj) -> str:
     return obj.name if obj else "—"
 
 
-def render_table(plan) -> str:
-    """A table like the method's Table 1, then prohibitions and diagnostics."""
+def render_table(plan, source_text: str | None = None) -> str:
+    """A table like the method's Table 1, then prohibitions and diagnostics.
+
+    With the manual's text, a diagnostic says where it is as `FILE:line:col:`, as compiler
+    messages do (editors jump to it); without, as a character span `[start:end]`.
+    """
     rows = [("No.", "Action", "Object", "Location", "Notes")]
     for step in plan.steps:
         notes = []
@@ -88,10 +92,17 @@ def render_table(plan) -> str:
         lines.append("")
         lines.append("Diagnostics:")
         for d in plan.diagnostics:
-            where = f"sentence {d.sentence}" if d.sentence else "document"
-            span = f" [{d.span[0]}:{d.span[1]}]" if d.span else ""
-            lines.append(f"  {d.severity}: {where}{span}: {d.message}")
+            lines.append(f"  {_diagnostic_line(d, plan.source, source_text)}")
     return "\n".join(lines) + "\n"
+
+
+def _diagnostic_line(d, source: str, source_text: str | None) -> str:
+    what = f"sentence {d.sentence}" if d.sentence else "document"
+    if d.span and source_text is not None:
+        from manualplan.errors import position_of
+        return f"{position_of(source_text, d.span[0], source)}: {d.severity}: {what}: {d.message}"
+    span = f" [{d.span[0]}:{d.span[1]}]" if d.span else ""
+    return f"{d.severity}: {what}{span}: {d.message}"
 
 
 def render_explanation(outcome) -> str:

@@ -6,12 +6,16 @@ import argparse
 import sys
 from pathlib import Path
 
+DEFAULT_MANUALS = Path(__file__).resolve().parents[2] / "tests" / "data" / "manuals"
+
 
 def add_parser(sub) -> None:
     p = sub.add_parser("eval-compile", help="score compile against expected plans",
                        description="Compile every NAME.txt in DIR that has a NAME.expected.yaml "
                                    "and report step precision, recall and F1.")
-    p.add_argument("directory", nargs="?", default="tests/data/manuals")
+    p.add_argument("directory", nargs="?", default=str(DEFAULT_MANUALS),
+                   help="directory of NAME.txt + NAME.expected.yaml (default: the regression "
+                        "manuals, tests/data/manuals in the checkout)")
     p.add_argument("--rules", metavar="DIR")
     p.add_argument("--parser", choices=["pcfg", "stanza"], default="pcfg")
     p.add_argument("-v", "--verbose", action="store_true", help="list every miss and attribute error")
@@ -29,6 +33,9 @@ def run(args: argparse.Namespace) -> int:
     from manualplan.rules import load_rules
 
     directory = Path(args.directory)
+    if not directory.is_dir():
+        raise ManualplanError(f"{directory}: no such directory" if not directory.exists()
+                              else f"{directory}: not a directory")
     manuals = sorted(p for p in directory.glob("*.txt") if p.with_suffix(".expected.yaml").exists())
     if not manuals:
         raise ManualplanError(f"{directory}: no NAME.txt with a NAME.expected.yaml beside it")

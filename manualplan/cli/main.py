@@ -10,8 +10,9 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import warnings
 
-from manualplan.errors import ManualplanError, SourceError
+from manualplan.errors import ManualplanError, ManualplanWarning, SourceError
 
 # Subcommand name -> module under manualplan.cli.
 COMMANDS = {
@@ -49,6 +50,23 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    with warnings.catch_warnings():
+        _show_our_warnings_plainly(args.command)
+        return _run(args)
+
+
+def _show_our_warnings_plainly(command: str) -> None:
+    default = warnings.showwarning
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        if issubclass(category, ManualplanWarning):
+            print(f"manualplan {command}: warning: {message}", file=file or sys.stderr)
+        else:
+            default(message, category, filename, lineno, file, line)
+    warnings.showwarning = show
+
+
+def _run(args: argparse.Namespace) -> int:
     try:
         return int(args.run(args) or 0)
     except ManualplanError as e:
@@ -56,11 +74,16 @@ def main(argv: list[str] | None = None) -> int:
         prefix = "" if isinstance(e, SourceError) else f"manualplan {args.command}: error: "
         print(f"{prefix}{e}", file=sys.stderr)
         return e.exit_code
+    except OSError as e:
+        if isinstance(e, BrokenPipeError):
+            return 0
+        # The user's environment (a full disk, a file that vanished), not a bug: no traceback.
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"manualplan {args.command}: error: {where}{e.strerror or e}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:
-        return 0
 
 
 if __name__ == "__main__":

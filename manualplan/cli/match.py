@@ -11,7 +11,9 @@ def add_parser(subparsers) -> None:
     parser = subparsers.add_parser(
         "match", help="print every Tregex match of a pattern over PTB trees",
         description="Print every match of a Tregex pattern over a file of Penn Treebank trees, "
-                    "one matched subtree per line, in Tregex's order and multiplicity.")
+                    "one matched subtree per line, in Tregex's order and multiplicity.",
+        epilog="A pattern that starts with '-' (such as -NONE- > NP) goes after '--': "
+               "manualplan match -- '-NONE- > NP' trees.mrg")
     parser.add_argument("pattern", help="a Tregex pattern, e.g. 'VP < (VB $+ NP=obj)'")
     parser.add_argument("treefile", help="file of bracketed trees (any whitespace between them); - for stdin")
     out = parser.add_mutually_exclusive_group()

@@ -50,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
     text = read_text(args.file)
     doc = (pretokenized if args.pretokenized else segment)(text, args.file)
     if not doc.sentences:
-        raise ManualplanError(no_sentences_message(args.file, doc.title))
+        raise ManualplanError(no_sentences_message(args.file, doc.title, text))
 
     def warn(message: str) -> None:
         print(f"manualplan parse: warning: {message}", file=sys.stderr)
@@ -101,9 +101,11 @@ def _heading(sentence) -> str:
     return f"sentence {sentence.index}{step}: {text}"
 
 
-def no_sentences_message(path: str, title: str | None) -> str:
+def no_sentences_message(path: str, title: str | None, text: str) -> str:
     """Why a manual gave no sentences (compile says the same)."""
     if title:
         return (f"no sentences in {path}: its only line, {title!r}, reads as a title; "
                 "end it with '.' to parse it as a sentence")
-    return f"no sentences in {path}: the file is empty or holds only blank lines"
+    if not text.strip():
+        return f"no sentences in {path}: the file is empty"
+    return f"no sentences in {path}: it holds no words"

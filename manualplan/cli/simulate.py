@@ -30,6 +30,9 @@ def add_parser(sub) -> None:
                    help="plant time step in seconds (default 0.005)")
     p.add_argument("--contact", choices=["hydroelastic_with_fallback", "point"], default=None,
                    help="contact model (default hydroelastic_with_fallback)")
+    p.add_argument("--skip-unknown", action="store_true",
+                   help="skip (with the reason) steps naming objects the world lacks, instead "
+                        "of refusing the plan")
     p.add_argument("-o", "--output", metavar="OUT", help="write the report here instead of stdout")
     p.set_defaults(run=run)
 
@@ -82,7 +85,8 @@ def run(args: argparse.Namespace) -> int:
     world = load_world(args.world)
     from manualplan.sim.executor import check_plan
 
-    check_plan(world, plan)   # unknown objects are reported before the (slow) scene is built
+    # Unknown objects are reported before the (slow) scene is built.
+    check_plan(world, plan, skip_unknown=args.skip_unknown)
     if args.record:
         record_to = Path(args.record)
         if not record_to.parent.exists():
@@ -90,7 +94,7 @@ def run(args: argparse.Namespace) -> int:
     meshcat = start_meshcat() if (args.meshcat or args.record) else None
     from manualplan.sim.executor import Executor
 
-    executor = Executor(world, station_config(args, meshcat))
+    executor = Executor(world, station_config(args, meshcat), skip_unknown=args.skip_unknown)
     if meshcat is not None and args.record:
         executor.station.start_recording()
     report = executor.run(plan)

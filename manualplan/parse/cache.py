@@ -18,6 +18,7 @@ import warnings
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+from manualplan.errors import ManualplanWarning
 from manualplan.parse.backend import ParseOutcome
 from manualplan.trees import Tree
 
@@ -25,7 +26,7 @@ CACHE_FILE = "parses-v1.sqlite3"
 _LOCK_TIMEOUT_S = 10.0
 
 
-class ParseCacheWarning(UserWarning):
+class ParseCacheWarning(ManualplanWarning):
     pass
 
 
@@ -128,9 +129,17 @@ class ParseCache:
                        "model TEXT, tree TEXT, warnings TEXT, fallback INTEGER, created REAL)")
             db.execute("SELECT key, parser, model, tree, warnings, fallback, created FROM parses "
                        "LIMIT 0")
-        except (sqlite3.Error, OSError) as e:
-            reason = getattr(e, "strerror", None) or str(e)
-            self._give_up(f"cannot use the parse cache {self.path} ({reason}); "
+        except OSError as e:    # the directory: missing rights, or a file in its place
+            if isinstance(e, (FileExistsError, NotADirectoryError)):
+                reason = f"{_file_in_the_way(self.path.parent)} is a file, not a directory"
+            else:
+                reason = (f"{e.filename}: " if e.filename else "") + (e.strerror or str(e))
+            self._give_up(f"cannot use the parse cache directory {self.path.parent} "
+                          f"({reason}); parsing without it (set MANUALPLAN_CACHE_DIR to a "
+                          "writable directory)")
+            return None
+        except sqlite3.Error as e:
+            self._give_up(f"cannot use the parse cache {self.path} ({e}); "
                           "parsing without it (delete the file to rebuild it)")
             return None
         self._db = db
@@ -163,6 +172,14 @@ def _as_nested(value):
             and isinstance(value[1], list):
         return (value[0], [_as_nested(child) for child in value[1]])
     raise ValueError("not a nested tree")
+
+
+def _file_in_the_way(directory: Path) -> Path:
+    """The existing non-directory on the way to `directory` (it or one of its parents)."""
+    for candidate in (directory, *directory.parents):
+        if candidate.exists():
+            return candidate
+    return directory
 
 
 def _python_warning(message: str) -> None:

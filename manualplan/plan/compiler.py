@@ -77,6 +77,13 @@ def compile_plan(sentences: Sequence[SentenceInput], lexicon: VerbLexicon, *, so
                     for r in sent.records if _type(r) == "mention"]
         produced = 0
         for number, rec in enumerate(actions, start=1):
+            verb = _field(rec, "verb")
+            if verb is not None and verb.words and not any(c.isalpha() for c in verb.words[0]):
+                # A symbol the parser tagged VB ("Press < and > keys"): never an action.
+                diagnostics.append(Diagnostic(
+                    "warning", f"'{verb.words[0]}' is not a verb, though the parser tagged it "
+                    "as one; no step made from it", sent.index, _char_span([verb], sent)))
+                continue
             draft = _draft_step(rec, sent, locations.get(rec.anchor.node), lexicon)
             if draft is None:
                 continue

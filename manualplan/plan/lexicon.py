@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 from manualplan.errors import SourceError
@@ -17,7 +18,7 @@ class VerbLexicon:
     entries: dict[tuple[str, str], ActionKind]   # (lemma, particle or "") -> kind
     source: str = "<lexicon>"
 
-    @property
+    @cached_property
     def lemmas(self) -> frozenset[str]:
         return frozenset(lemma for lemma, _ in self.entries)
 

@@ -55,6 +55,9 @@ class ObjectRef:
 
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> "ObjectRef":
+        if not isinstance(data, dict):
+            raise TypeError(f"an object reference must be an object with a 'head', "
+                            f"not {type(data).__name__}")
         return cls(head=data["head"], modifiers=tuple(data.get("modifiers", ())),
                    text=data.get("text", ""))
 
@@ -207,13 +210,88 @@ class Plan:
         if not isinstance(data, dict) or data.get("schema") != SCHEMA_ID:
             got = data.get("schema") if isinstance(data, dict) else type(data).__name__
             raise ManualplanError(f"not a manualplan plan: expected schema {SCHEMA_ID!r}, got {got!r}")
+        if "steps" not in data:     # a plan without steps would "succeed" doing nothing
+            raise ManualplanError("malformed plan: no 'steps' list")
         try:
-            return cls(
-                source=data.get("source", ""), title=data.get("title"),
-                parser=dict(data.get("parser") or {"name": "", "model": ""}),
-                sentences=tuple(SentenceInfo.from_json(s) for s in data.get("sentences", [])),
-                steps=tuple(Step.from_json(s) for s in data.get("steps", [])),
-                constraints=tuple(Constraint.from_json(c) for c in data.get("constraints", [])),
-                diagnostics=tuple(Diagnostic.from_json(d) for d in data.get("diagnostics", [])))
-        except (KeyError, TypeError, ValueError) as e:
-            raise ManualplanError(f"malformed plan: {type(e).__name__}: {e}") from None
+            parser = dict(data.get("parser") or {"name": "", "model": ""})
+        except (TypeError, ValueError):
+            raise ManualplanError("malformed plan: parser: expected an object") from None
+        return cls(
+            source=data.get("source", ""), title=data.get("title"), parser=parser,
+            sentences=_items(data, "sentences", SentenceInfo.from_json),
+            steps=_items(data, "steps", Step.from_json),
+            constraints=_items(data, "constraints", Constraint.from_json),
+            diagnostics=_items(data, "diagnostics", Diagnostic.from_json))
+
+
+# The JSON types of each item's fields (as plan.schema.json says), checked before converting:
+# a wrong type must be an error naming the field, not a crash deep inside the simulator.
+_OBJECT = {"head": str, "modifiers": list, "text": str}
+_FIELDS: dict[str, dict[str, Any]] = {
+    "steps": {"id": (str, int), "sentence": (int, type(None)), "action": str, "kind": str,
+              "verb": str, "object": (dict, type(None)), "location": (dict, type(None)),
+              "times": int, "condition": (str, type(None)), "until": (str, type(None)),
+              "implied": bool, "rule": str, "span": (list, type(None))},
+    "constraints": {"sentence": (int, type(None)), "kind": str, "action": str,
+                    "object": (dict, type(None)), "rule": str},
+    "diagnostics": {"severity": str, "message": str, "sentence": (int, type(None)),
+                    "span": (list, type(None))},
+    "sentences": {"index": int, "text": str, "span": list, "tree": str, "pruned": str},
+}
+_JSON_NAMES = {str: "a string", int: "a number", bool: "true or false", list: "a list",
+               dict: "an object", type(None): "null"}
+
+
+def _check_fields(where: str, item: dict[str, Any], fields: dict[str, Any]) -> None:
+    for name, types in fields.items():
+        if name not in item:
+            continue
+        value = item[name]
+        types = types if isinstance(types, tuple) else (types,)
+        if not isinstance(value, types) or (isinstance(value, bool) and bool not in types):
+            wanted = " or ".join(_JSON_NAMES[t] for t in types)
+            raise ManualplanError(f"malformed plan: {where}.{name}: expected {wanted}, got "
+                                  f"{json_dumps_short(value)}")
+    for name in ("object", "location"):
+        value = item.get(name)
+        if isinstance(value, dict):
+            if name == "location":
+                _check_fields(f"{where}.location", value, {"relation": str, "object": dict})
+                value = value.get("object")
+                name = "location.object"
+            if isinstance(value, dict):
+                _check_fields(f"{where}.{name}", value, _OBJECT)
+                if not all(isinstance(m, str) for m in value.get("modifiers", [])):
+                    raise ManualplanError(f"malformed plan: {where}.{name}.modifiers: expected "
+                                          "a list of strings")
+    if isinstance(item.get("times"), int) and item["times"] < 1:
+        raise ManualplanError(f"malformed plan: {where}.times: expected a count of 1 or more, "
+                              f"got {item['times']}")
+
+
+def json_dumps_short(value: Any) -> str:
+    import json
+    text = json.dumps(value, ensure_ascii=False)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def _items(data: dict[str, Any], key: str, convert) -> tuple:
+    """data[key] converted item by item; a malformed item is named by its place: steps[2]."""
+    items = data.get(key, [])
+    if not isinstance(items, list):
+        raise ManualplanError(f"malformed plan: {key}: expected a list, got "
+                              f"{type(items).__name__}")
+    converted = []
+    for i, item in enumerate(items):
+        where = f"{key}[{i}]"
+        if not isinstance(item, dict):
+            raise ManualplanError(f"malformed plan: {where}: expected an object, got "
+                                  f"{type(item).__name__}")
+        _check_fields(where, item, _FIELDS[key])
+        try:
+            converted.append(convert(item))
+        except KeyError as e:
+            raise ManualplanError(f"malformed plan: {where}: missing field {e}") from None
+        except (TypeError, ValueError, AttributeError) as e:
+            raise ManualplanError(f"malformed plan: {where}: {e}") from None
+    return tuple(converted)

@@ -37,6 +37,10 @@ def detokenize(words: Sequence[str]) -> str:
 
 def object_ref(words: Sequence[str], tags: Sequence[str]) -> ObjectRef | None:
     """The object an NP names, or None if it holds no noun (or pronoun)."""
+    # A symbol the parser tagged as a noun ("Press < and > keys") names nothing, nor is it part
+    # of a name (a tag no set here holds; SYM would count as a compound word).
+    tags = [t if t in QUOTES or any(c.isalnum() for c in w) else "-SYMBOL-"
+            for w, t in zip(words, tags)]
     head_at = _head_index(tags)
     if head_at is None:
         pronoun = next((w for w, t in zip(words, tags) if t == "PRP" and w.lower() in PRONOUNS), None)

@@ -13,6 +13,7 @@ through every application (`_carry_positions`): records point at input tokens.
 from __future__ import annotations
 
 import difflib
+import functools
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -44,7 +45,7 @@ class Rule:
     surgery: Any | None           # manualplan.rules.surgeon.Surgery, for surgery rules
     examples: tuple[Example, ...]
 
-    @property
+    @functools.cached_property
     def id(self) -> str:
         return self.spec.id
 

@@ -17,10 +17,11 @@ import re
 from bisect import bisect_left
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 from manualplan.rules import _tregex_relations as rel
-from manualplan.rules.pattern_ast import (And, ChainLabel, ChildSequence, Condition, Description,
-                                          Label, NodePattern, Not, Optional, Or, PatternAST,
+from manualplan.rules.pattern_ast import (And, ChainLabel, ChildSequence, Condition, Label,
+                                          NodePattern, Not, Optional, Or, PatternAST,
                                           PatternSyntaxError, RelatedTo, iter_descriptions,
                                           parse_pattern)
 from manualplan.trees.labels import basic_category
@@ -54,6 +55,9 @@ class _Compiled:
     exists: Test | None = None
     # Set for a bare, pure description on the label (no relations, names, _ROOT_).
     labels_ok: _LabelTable | None = None
+    # For a pure node pattern: its count without the description test, for match roots
+    # already filtered by that test.
+    count_given_label: Count | None = None
 
     @property
     def pure(self) -> bool:
@@ -81,8 +85,10 @@ class _LabelTable(dict):
         return ok
 
 
+@lru_cache(maxsize=4096)
 def _label_test(label: Label, negated: bool, basic: bool) -> _LabelTable | None:
-    """A table of the label test, or None when the test is not about the label (_ROOT_)."""
+    """A table of the label test, or None when the test is not about the label (_ROOT_).
+    Shared by every pattern with the same test (rule sets repeat `NP`, `/^VB/`, ...)."""
     if label.kind == "root":
         return None
     if label.kind == "any":
@@ -113,10 +119,10 @@ def _node_test(label: Label | None, negated: bool, basic: bool) -> Test:
 
 # -- node patterns ----------------------------------------------------------------------
 
-def _compile_node(node: NodePattern, ctx: "_Context") -> _Compiled:
+def _compile_node(node: NodePattern) -> _Compiled:
     d = node.description
     test = _node_test(d.label, d.negated, d.basic_category)
-    cond = _compile_condition(node.condition, ctx) if node.condition is not None else None
+    cond = _compile_condition(node.condition) if node.condition is not None else None
     binds = d.name is not None or d.link is not None or bool(d.variables)
 
     if not binds:
@@ -127,7 +133,8 @@ def _compile_node(node: NodePattern, ctx: "_Context") -> _Compiled:
             table = None
             if d.label is not None and d.label.kind != "root":
                 table = _label_test(d.label, d.negated, d.basic_category)
-            return _Compiled(gen, lambda t, n: 1 if test(t, n) else 0, test, table)
+            return _Compiled(gen, lambda t, n: 1 if test(t, n) else 0, test, table,
+                             lambda t, n: 1)
         if cond.pure:
             ccount, cexists = cond.count, cond.exists
 
@@ -136,7 +143,7 @@ def _compile_node(node: NodePattern, ctx: "_Context") -> _Compiled:
                     for _ in range(ccount(t, n)):
                         yield
             return _Compiled(gen, lambda t, n: ccount(t, n) if test(t, n) else 0,
-                             lambda t, n: test(t, n) and cexists(t, n))
+                             lambda t, n: test(t, n) and cexists(t, n), None, ccount)
         cgen = cond.gen
 
         def gen(t, n, names, vars_):
@@ -196,30 +203,30 @@ def _compile_node(node: NodePattern, ctx: "_Context") -> _Compiled:
 
 # -- conditions -------------------------------------------------------------------------
 
-def _compile_condition(c: Condition, ctx: "_Context") -> _Compiled:
+def _compile_condition(c: Condition) -> _Compiled:
     if isinstance(c, RelatedTo):
-        return _compile_related(c, ctx)
+        return _compile_related(c)
     if isinstance(c, And):
-        return _compile_and([_compile_condition(p, ctx) for p in c.parts])
+        return _compile_and([_compile_condition(p) for p in c.parts])
     if isinstance(c, Or):
-        return _compile_or([_compile_condition(p, ctx) for p in c.parts])
+        return _compile_or([_compile_condition(p) for p in c.parts])
     if isinstance(c, Not):
-        return _compile_not(_compile_condition(c.part, ctx))
+        return _compile_not(_compile_condition(c.part))
     if isinstance(c, Optional):
-        return _compile_optional(_compile_condition(c.part, ctx))
+        return _compile_optional(_compile_condition(c.part))
     if isinstance(c, ChildSequence):
-        return _compile_sequence([_compile_node(k, ctx) for k in c.children])
+        return _compile_sequence([_compile_node(k) for k in c.children])
     raise TypeError(f"not a Tregex condition: {c!r}")
 
 
-def _compile_related(c: RelatedTo, ctx: "_Context") -> _Compiled:
+def _compile_related(c: RelatedTo) -> _Compiled:
     r = c.relation
     if r.chain is not None:
         ch: ChainLabel = r.chain
         cands = rel.chain_candidates(r.op, _node_test(ch.label, ch.negated, ch.basic_category))
     else:
         cands = rel.candidates(r.op, r.index)
-    target = _compile_node(c.target, ctx)
+    target = _compile_node(c.target)
     tgen = target.gen
 
     def gen(t, n, names, vars_):
@@ -440,10 +447,6 @@ def _compile_sequence(children: list[_Compiled]) -> _Compiled:
 
 # -- whole patterns ---------------------------------------------------------------------
 
-class _Context:
-    """Compile-time state shared by one pattern's parts (room for per-pattern caches)."""
-
-
 def _root_candidates(alternatives: tuple[NodePattern, ...]):
     """A function giving the nodes worth trying as match roots (preorder), or None for all.
     Exact labels are looked up in the tree's label index; other label tests go through one
@@ -465,8 +468,11 @@ def _root_candidates(alternatives: tuple[NodePattern, ...]):
             tables.append(_label_test(d.label, d.negated, d.basic_category))
     wanted = tuple(sorted(exact))
     if tables:
-        others = tables
-        table = _LabelTable(lambda s: s in exact or any(tb[s] for tb in others))
+        if len(tables) == 1 and not exact:
+            table = tables[0]
+        else:
+            others = tables
+            table = _LabelTable(lambda s: s in exact or any(tb[s] for tb in others))
         if root:
             return lambda t: [n for n, lab in enumerate(t.labels) if n == 0 or table[lab]]
         return lambda t: [n for n, lab in enumerate(t.labels) if table[lab]]
@@ -482,6 +488,62 @@ def _root_candidates(alternatives: tuple[NodePattern, ...]):
     return nodes
 
 
+def _required_labels(node: NodePattern) -> list[tuple]:
+    """The label tests some node of the tree must pass for `node` to match anywhere: those
+    of every description it reaches through relations and `And`s alone (a target under
+    `!`, `?` or `|` may be absent). Each is the `_label_test` key (label, negated, basic)."""
+    found: list[tuple] = []
+    pending: list[NodePattern] = [node]
+    while pending:
+        n = pending.pop()
+        d = n.description
+        if d.label is not None and d.label.kind not in ("any", "root"):
+            found.append((d.label, d.negated, d.basic_category))
+        conditions = [n.condition] if n.condition is not None else []
+        while conditions:
+            c = conditions.pop()
+            if isinstance(c, RelatedTo):
+                pending.append(c.target)
+            elif isinstance(c, ChildSequence):
+                pending.extend(c.children)
+            elif isinstance(c, And):
+                conditions.extend(c.parts)
+    # Exact labels first: a dict lookup each; a regex test scans the tree's distinct labels.
+    unique = list(dict.fromkeys(found))
+    return sorted(unique, key=lambda key: key[0].kind != "exact" or key[1] or key[2])
+
+
+def _possibility_check(alternatives: tuple[NodePattern, ...]):
+    """A quick test that is False on trees where the pattern surely cannot match (a label
+    it needs is missing), or None when it can rule nothing out. Most patterns match
+    nothing in most trees (97 % of surgery attempts): this makes that case cheap."""
+    checks = []
+    for alternative in alternatives:
+        required = _required_labels(alternative)
+        if not required:
+            return None
+        exact = tuple(frozenset(label.alternatives) for label, negated, basic in required
+                      if label.kind == "exact" and not negated and not basic)
+        tables = tuple(_label_test(label, negated, basic)
+                       for label, negated, basic in required
+                       if not (label.kind == "exact" and not negated and not basic))
+        checks.append((exact, tables))
+
+    def passes(index: dict, exact, tables) -> bool:
+        for labels in exact:
+            if index.keys().isdisjoint(labels):
+                return False
+        for table in tables:        # one cached lookup per distinct label of the tree
+            if not any(map(table.__getitem__, index)):
+                return False
+        return True
+
+    if len(checks) == 1:
+        (exact, tables), = checks
+        return lambda t: passes(t.label_index(), exact, tables)
+    return lambda t: any(passes(t.label_index(), e, tb) for e, tb in checks)
+
+
 class Pattern:
     """A compiled Tregex pattern; `matches(tree)` is cheap to call on many trees."""
 
@@ -489,11 +551,14 @@ class Pattern:
         self.ast = ast
         self.text = ast.text
         self.source = source
-        ctx = _Context()
-        self._alternatives = [_compile_node(a, ctx) for a in ast.alternatives]
+        self._alternatives = [_compile_node(a) for a in ast.alternatives]
         self._roots = _root_candidates(ast.alternatives)
         # (count, gen) per alternative; count is None unless the alternative is pure.
         self._plan = [(a.count, a.gen) for a in self._alternatives]
+        # One pure alternative over roots its own label filter picked: skip re-testing.
+        self._root_count = (self._alternatives[0].count_given_label
+                            if len(self._alternatives) == 1 and self._roots is not None else None)
+        self._possible = _possibility_check(ast.alternatives)
         descriptions = [d for a in ast.alternatives for d in iter_descriptions(a)]
         self.names: frozenset[str] = frozenset(d.name for d in descriptions if d.name)
         self.variables: frozenset[str] = frozenset(
@@ -507,11 +572,13 @@ class Pattern:
 
     def matches(self, tree: Tree) -> Iterator[Match]:
         """Every match in `tree`, in Tregex's order and multiplicity."""
+        if self._possible is not None and not self._possible(tree):
+            return
         alts = self._plan
         names: Names = {}
         vars_: Vars = {}
         if len(alts) == 1 and alts[0][0] is not None:
-            count = alts[0][0]
+            count = self._root_count or alts[0][0]
             for n in self._nodes(tree):
                 k = count(tree, n)
                 while k:
@@ -528,14 +595,29 @@ class Pattern:
                         yield Match(n, dict(names), dict(vars_))
 
     def first_match(self, tree: Tree) -> Match | None:
-        it = self.matches(tree)
-        try:
-            return next(it, None)
-        finally:
-            it.close()
+        """The first of `matches(tree)`, found without counting the ways that follow it."""
+        if self._possible is not None and not self._possible(tree):
+            return None
+        names: Names = {}
+        vars_: Vars = {}
+        for n in self._nodes(tree):
+            for alt in self._alternatives:
+                if alt.exists is not None:
+                    if alt.exists(tree, n):
+                        return Match(n, {}, {})
+                    continue
+                ways = alt.gen(tree, n, names, vars_)
+                try:
+                    for _ in ways:
+                        return Match(n, dict(names), dict(vars_))
+                finally:
+                    ways.close()
+        return None
 
     def matching_nodes(self, tree: Tree) -> list[int]:
         """The distinct nodes where the pattern matches, in preorder (no multiplicity)."""
+        if self._possible is not None and not self._possible(tree):
+            return []
         out = []
         for n in self._nodes(tree):
             for alt in self._alternatives:

@@ -134,8 +134,10 @@ class PatternAST:
 
 @lru_cache(maxsize=1)
 def _parser() -> Lark:
+    # cache=True: lark keeps the analysed LALR tables in the temp dir, keyed by the grammar
+    # text, so a CLI run starts ~3x faster; it falls back silently if it cannot write.
     return Lark(GRAMMAR_PATH.read_text(encoding="utf-8"), parser="lalr", lexer="contextual",
-                start="pattern")
+                start="pattern", cache=True)
 
 
 _TERMINAL_NAMES = {
@@ -197,6 +199,16 @@ class _Source:
                                   line=self.line0 + line, column=col, expected=expected or None)
 
 
+_REGEX_TOKEN = re.compile(r"/(?:\\/|[^\n\r/])*/")
+
+
+def _open_brackets(prefix: str, closer: str) -> int:
+    """How many `(` (or `[`) are still open in `prefix`, not counting those in /regexes/."""
+    plain = _REGEX_TOKEN.sub("", prefix)
+    opener = "(" if closer == ")" else "["
+    return plain.count(opener) - plain.count(closer)
+
+
 def parse_lark(text: str, src: _Source) -> LarkTree:
     if not text.strip():
         raise src.error("empty pattern", 0, expected="a node description such as NP or /^VB/")
@@ -214,6 +226,10 @@ def parse_lark(text: str, src: _Source) -> LarkTree:
         tok = e.token
         if tok.type == "$END":
             raise src.error("the pattern ends too early", len(text),
+                            _describe_expected(e.expected)) from None
+        if tok.value in (")", "]") and _open_brackets(flat[:tok.start_pos], tok.value) <= 0:
+            opener = "(" if tok.value == ")" else "["
+            raise src.error(f"unbalanced {tok.value!r}: no {opener!r} is open here", tok.start_pos,
                             _describe_expected(e.expected)) from None
         raise src.error(f"unexpected {tok.value!r}", tok.start_pos,
                         _describe_expected(e.expected)) from None
@@ -413,10 +429,11 @@ class _Builder:
             return RelatedTo(Relation(base, index), self.node(t.children[1]))
         if t.data == "tx_rel_chain":
             arg = t.children[1]
-            bang, at, label_tree = (arg.children + [None, None, None])[:3] if len(arg.children) == 3 \
-                else (arg.children[0], None, arg.children[1])
-            if isinstance(label_tree, Token):  # the bare `!? /regex/` form
-                label_tree = LarkTree("tx_label", [label_tree])
+            if len(arg.children) == 3:  # `(!@C)` or `[!@C]`
+                bang, at, label_tree = arg.children
+            else:  # the bare `!? /regex/` form
+                bang, regex_tok = arg.children
+                at, label_tree = None, LarkTree("tx_label", [regex_tok])
             chain = ChainLabel(self.label(label_tree), bang is not None, at is not None)
             return RelatedTo(Relation(op, chain=chain), self.node(t.children[2]))
         assert t.data == "tx_rel_multi", t.data

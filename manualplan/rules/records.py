@@ -34,6 +34,34 @@ class NodeSpan:
     tags: tuple[str, ...]
     ptb: str
 
+    @classmethod
+    def lazy(cls, tree: Tree, node: int, first_leaf: int, last_leaf: int,
+             words: tuple[str, ...], tags: tuple[str, ...]) -> "NodeSpan":
+        """A span whose `ptb` is written from `tree` on first access, not now: most spans
+        (every record field) are never shown as brackets, and writing them was a quarter
+        of running the rules."""
+        span = object.__new__(cls)
+        state = span.__dict__
+        state.update(label=tree.labels[node], node=node, first_leaf=first_leaf,
+                     last_leaf=last_leaf, words=words, tags=tags)
+        state["_tree"] = tree
+        return span
+
+    def __getattr__(self, name: str):
+        # Only reached for an attribute not set yet: `ptb` of a lazy span.
+        if name == "ptb":
+            state = self.__dict__
+            tree = state.get("_tree")
+            if tree is not None:
+                ptb = state["ptb"] = tree.to_ptb(state["node"])
+                del state["_tree"]
+                return ptb
+        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+
+    def __reduce__(self):
+        return (NodeSpan, (self.label, self.node, self.first_leaf, self.last_leaf, self.words,
+                           self.tags, self.ptb))
+
     @property
     def text(self) -> str:
         return " ".join(self.words)
@@ -168,7 +196,7 @@ def node_span(tree: Tree, node: int, positions: Sequence[int]) -> NodeSpan:
     tags = tuple(_tag(tree, n) for n in leaves)
     known = [p for p in positions[lo:hi + 1] if p != NO_POSITION]
     first, last = (min(known), max(known)) if known else (NO_POSITION, NO_POSITION)
-    return NodeSpan(tree.labels[node], node, first, last, words, tags, tree.to_ptb(node))
+    return NodeSpan.lazy(tree, node, first, last, words, tags)
 
 
 def _tag(tree: Tree, leaf: int) -> str:

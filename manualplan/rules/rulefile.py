@@ -108,9 +108,10 @@ class RuleSpec:
     examples: tuple[ExampleSpec, ...]
     where: Where
 
-    @property
+    @functools.cached_property
     def id(self) -> str:
-        """`file.rules:rule`, how traces and records name the rule."""
+        """`file.rules:rule`, how traces and records name the rule (built once: it is read
+        for every record and firing)."""
         return f"{Path(self.where.source).name}:{self.name}"
 
     @property

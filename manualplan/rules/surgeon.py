@@ -142,9 +142,9 @@ def compile_surgery(pattern: Any, operations: Sequence[Operation], name: str = "
             if isinstance(op, Relabel) and variables is not None:
                 for piece in op.pieces:
                     if isinstance(piece, VariableRef) and piece.name not in variables:
-                        raise _located(piece.where, f"{name}: relabel uses the variable "
-                                       f"%{{{piece.name}}}, which the pattern does not set "
-                                       f"({_listing(variables, 'variables')})")
+                        raise _located(piece.where, name, f"relabel uses the variable "
+                                       f"%{{{piece.name}}}, which the pattern does not set",
+                                       _expected_variable(variables))
             created.update(defined_names(op))
 
     check(operations)
@@ -156,20 +156,34 @@ def _uses_coindex(ops: Iterable[Operation]) -> bool:
                for op in ops)
 
 
-def _listing(names: Iterable[str], what: str) -> str:
-    names = sorted(names)
-    return f"its {what}: {', '.join(names)}" if names else f"it has no {what}"
+def _expected_variable(variables: Iterable[str]) -> str:
+    variables = sorted(variables)
+    if not variables:
+        return "a variable the pattern sets with #n%name (this pattern sets none)"
+    return f"one of the pattern's variables: {', '.join(variables)}"
 
 
 def _unknown(ref: NodeName, known: Iterable[str], surgery: str, verb: str) -> ManualplanError:
     # repr() for names holding invisible characters (a zero-width space looks like nothing).
     shown = f"'{ref.name}'" if ref.name.isprintable() else repr(ref.name)
-    return _located(ref.where, f"{surgery}: {verb} the node {shown}, which the pattern "
-                               f"does not name ({_listing(known, 'names')})")
+    return _located(ref.where, surgery, f"{verb} the node {shown}, which the pattern "
+                                        f"does not name", _expected_name(known))
 
 
-def _located(where: Where | None, message: str) -> ManualplanError:
-    return where.error(message) if where is not None else ManualplanError(message)
+def _expected_name(known: Iterable[str]) -> str:
+    known = sorted(known)
+    if not known:
+        return "a node the pattern names with =name (this pattern names none)"
+    return f"one of the pattern's names: {', '.join(known)}"
+
+
+def _located(where: Where | None, surgery: str, message: str,
+             expected: str | None = None) -> ManualplanError:
+    """An error at `where`; without one, the message names the surgery (file:rule, file:line).
+    (With one, the error's own `file:line:col` and shown line say it already.)"""
+    if where is None:
+        return ManualplanError(f"{surgery}: {message}" + (f" (expected {expected})" if expected else ""))
+    return where.error(message, expected)
 
 
 def apply_surgeries(tree: Tree, surgeries: Iterable[Surgery]) -> Tree | None:
@@ -219,6 +233,7 @@ def read_tsurgeon_script(text: str, source: str = "<tsurgeon>") -> list[Surgery]
             i += 1
         if not pattern_lines:
             break
+        _check_no_operation_in_pattern(pattern_lines, first_line, text, source)
         pattern_text = "\n".join(pattern_lines)
         pattern = compile_pattern(pattern_text, source=source, origin=(first_line, 1))
         i += 1  # the blank line after the pattern
@@ -237,6 +252,31 @@ def read_tsurgeon_script(text: str, source: str = "<tsurgeon>") -> list[Surgery]
                               line=first_line, column=1)
         surgeries.append(compile_surgery(pattern, operations, name=f"{source}:{first_line}"))
     return surgeries
+
+
+# The words an operation line starts with; no Tregex pattern starts a line with one of them
+# followed by a space and a name (`prune np`), so such a line in a pattern block is an operation.
+_OPERATION_LINE = re.compile(r"\s*(?:delete|prune|excise|relabel|insert|move|moveprune|replace|"
+                             r"createSubtree|adjoin|adjoinH|adjoinF|coindex|if\s+(?:not\s+)?"
+                             r"exists)\s+[^\s<>$.,]")
+
+
+def _check_no_operation_in_pattern(lines: list[str], first_line: int, text: str,
+                                   source: str) -> None:
+    """A clear error for the two usual slips in a script: no blank line between a pattern and
+    its operations, or operations with no pattern above them."""
+    for k, line in enumerate(lines):
+        if _OPERATION_LINE.match(line):
+            column = len(line) - len(line.lstrip()) + 1
+            if k == 0:
+                message = "this block starts with an operation, but a surgery starts with its pattern"
+                expected = "a Tregex pattern, a blank line, then the operations, one per line"
+            else:
+                message = "an operation inside the pattern: the pattern and its operations " \
+                          "are separated by a blank line"
+                expected = "a blank line before the first operation"
+            raise SourceError(message, source=source, text=text, line=first_line + k,
+                              column=column, expected=expected)
 
 
 # -- one application ---------------------------------------------------------------------------

@@ -472,6 +472,13 @@ class _Builder:
             # Unlike Stanford, which keeps the bars in the label, `|a b|` means the label `a b`.
             return Relabel(target, label=_unescape(image[1:-1]), where=where)
         if tok.type == "TS_NAME":
+            if image.startswith(('"', "'")):
+                # Rule files quote doc strings with "..."; Tsurgeon quotes labels with |...|.
+                # Taken literally, `relabel np "NP-TMP"` would make the label `"NP-TMP"`.
+                raise self.src.error(f"a new label in quotes, {image}: Tsurgeon quotes a label "
+                                     "with bars", tok.start_pos,
+                                     f"a bare label ({image.strip(chr(34) + chr(39))}) or "
+                                     f"|{image.strip(chr(34) + chr(39))}|")
             return Relabel(target, label=image, where=where)
         subst = _SUBST.fullmatch(image)
         if subst is None:

@@ -22,7 +22,8 @@ from manualplan.sim.motion import MotionContext
 from manualplan.sim.primitives import Effect
 from manualplan.sim.report import Report, Status, StepReport
 from manualplan.sim.scene import Station, StationConfig
-from manualplan.sim.world import Element, Ref, Region, World
+from manualplan.sim.world import (Element, Ref, Region, UnknownLocationError,
+                                  UnknownObjectError, World)
 
 # Kinds no primitive here carries out, with the reason reported.
 NO_PRIMITIVE = {
@@ -53,9 +54,12 @@ class RegionInWorld:
         return self.X_WF.multiply(np.asarray(self.region.center, float))
 
 
-def check_plan(world: World, plan: Plan) -> None:
+def check_plan(world: World, plan: Plan, skip_unknown: bool = False) -> None:
     """Resolve every object and location the plan's runnable steps name, before anything
-    moves: an unknown name is the plan's error (UnknownObjectError lists the candidates)."""
+    moves: an unknown name is the plan's error (UnknownObjectError lists the candidates),
+    unless `skip_unknown` (then such a step is skipped, with that message, when it comes)."""
+    if skip_unknown:
+        return
     for step in plan.steps:
         if step.kind in NO_PRIMITIVE:
             continue
@@ -68,8 +72,10 @@ def check_plan(world: World, plan: Plan) -> None:
 class Executor:
     """Runs plans in one world; the station is built once and keeps its state across steps."""
 
-    def __init__(self, world: World, config: StationConfig | None = None):
+    def __init__(self, world: World, config: StationConfig | None = None, *,
+                 skip_unknown: bool = False):
         config = config or StationConfig()
+        self.skip_unknown = skip_unknown
         config = replace(config, robot_base=tuple(world.robot_base),
                          robot_joints=tuple(world.robot_joints))
         self.world = world
@@ -96,7 +102,7 @@ class Executor:
 
     # --- the run -----------------------------------------------------------------------
     def run(self, plan: Plan, on_step: Callable[[StepReport], None] | None = None) -> Report:
-        check_plan(self.world, plan)
+        check_plan(self.world, plan, self.skip_unknown)
         reports: list[StepReport] = []
         failed = False
         for step in plan.steps:
@@ -139,7 +145,12 @@ class Executor:
             raise StepSkipped(f"{step.action!r}: {NO_PRIMITIVE[step.kind]}")
         if step.object is None:
             raise StepSkipped(f"{step.action!r} names no object to act on")
-        element = self.world.resolve(step.object)
+        try:
+            element = self.world.resolve(step.object)
+        except UnknownObjectError as e:
+            if not self.skip_unknown:
+                raise
+            raise StepSkipped(str(e)) from None
         handler = {
             ActionKind.PICK: self.do_pick, ActionKind.REMOVE: self.do_remove,
             ActionKind.PLACE: self.do_place, ActionKind.INSERT: self.do_place,
@@ -179,9 +190,17 @@ class Executor:
         wherever the robot stands; the normal is None when any roll grasps as well."""
         R = self.station.frame_pose(self.frame(grasp.frame)).rotation().matrix()
         approach = R @ np.asarray(grasp.approach, float)
-        if grasp.yaw_free:
-            return (None, None) if abs(approach[2]) < 0.5 else (approach, None)
-        return approach, R[:, 2]
+        approach /= np.linalg.norm(approach)
+        if not grasp.yaw_free:
+            return approach, R[:, 2]
+        if abs(approach[2]) < 0.5:
+            return None, None
+        if abs(approach[2]) > 0.95:
+            return approach, None
+        # Tilted: close the fingers level, across the approach, so the object hangs
+        # symmetrically between them while carried.
+        fingers = np.cross([0.0, 0.0, 1.0], approach)
+        return approach, np.cross(approach, fingers / np.linalg.norm(fingers))
 
     def do_remove(self, step: Step, element: Element) -> Effect:
         body = self.body(element.body)
@@ -195,7 +214,12 @@ class Executor:
 
         if step.location is None:
             raise StepSkipped(f"{step.action!r} gives no place to put the {element.name}")
-        region = self.region(self.world.resolve_location(step.location))
+        try:
+            region = self.region(self.world.resolve_location(step.location))
+        except (UnknownObjectError, UnknownLocationError) as e:
+            if not self.skip_unknown:
+                raise
+            raise StepSkipped(str(e)) from None
         if self.held is None or self.held.name != element.name:
             if element.kind != "graspable":
                 body_at = self.station.body_pose(self.body(element.body)).translation()
@@ -207,7 +231,11 @@ class Executor:
                 return picked
         target = region.center_W()
         into = self.world_relation(step.location.relation) == "in"
-        near = (self.frame(region.region.frame).body(),)
+        # The gripper works close to the whole appliance the region belongs to (a raised
+        # facing above a K-Cup housing), not only the body the region is on.
+        plant = self.station.plant
+        host = self.frame(region.region.frame).body().model_instance()
+        near = tuple(plant.get_body(b) for b in plant.GetBodyIndices(host))
         effect = place(self.ctx, self.body(element.body), target, region, from_above=into,
                        near=near)
         if effect.ok:

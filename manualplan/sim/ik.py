@@ -15,12 +15,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from manualplan.sim.scene import BASE_JOINTS, RIGHT_ARM, Station
+from manualplan.sim.scene import BASE_JOINTS, RIGHT_ARM, TORSO_JOINT, Station
 
 UNBOUNDED_SPAN = np.pi          # unbounded joints are kept within seed ± this
 # Where the base stands relative to a target, in the base's heading frame: the target ahead
 # and to the right (the right shoulder is 0.19 m right of the base centre). Tried in order;
 # the first is a comfortable mid-reach, the others step back or in when the world is in the way.
+TORSO_HIGH = 0.30     # m: the torso rises for high targets when no stance reaches them lower
 BASE_OFFSETS = ((0.55, -0.2), (0.65, -0.2), (0.45, -0.25), (0.75, -0.15), (0.55, -0.35))
 
 
@@ -90,6 +91,7 @@ class IkSolver:
         # The torso stays put: its lift tracks too slowly for contact poses.
         self.free_joints = {name: joint(name, station.robot) for name in RIGHT_ARM}
         self.base_starts = [joint(name, station.robot).position_start() for name in BASE_JOINTS]
+        self.torso_start = joint(TORSO_JOINT, station.robot).position_start()
         # The fingers are tied by the PR2's <mimic> couplers, which IK keeps as equalities:
         # fixing them at simulated values (which break the coupling by 1e-5) is infeasible.
         robot_joints = (plant.get_joint(i) for i in plant.GetJointIndices(station.robot))
@@ -111,17 +113,21 @@ class IkSolver:
         and returns the solution for the first target."""
         targets = (targets,) if isinstance(targets, PoseTarget) else tuple(targets)
         started = time.perf_counter()
-        anchor = targets[0].position
+        anchor = targets[-1].position      # the deepest pose: the hardest to reach
         result = first = None
-        for forward, side in BASE_OFFSETS:
+        torso_now = seed_q[self.torso_start]
+        stances = [(torso, offset) for torso in dict.fromkeys((torso_now, TORSO_HIGH))
+                   for offset in BASE_OFFSETS]
+        for torso, (forward, side) in stances:
             c, s = np.cos(heading), np.sin(heading)
             q = seed_q.copy()
             q[self.base_starts] = (anchor[0] - c * forward + s * side,
                                    anchor[1] - s * forward - c * side, heading)
+            q[self.torso_start] = torso
             # Out of the arm's reach even ignoring collisions (2-8 ms): skip the full solve.
-            reachable, quick_q, _ = self._solve_once(targets[0], q, q, min_distance=False)
-            if not reachable:
-                result = IkResult(False, quick_q, 0.0, 1,
+            quick = self.solve(targets[0], q, touching=touching, attempts=3, collisions=False)
+            if not quick.ok:
+                result = IkResult(False, quick.q, 0.0, quick.attempts,
                                   "the position or orientation is out of reach")
                 continue
             for k, target in enumerate(targets):
@@ -139,7 +145,7 @@ class IkSolver:
                         f"no base placement reaches it ({result.message})")
 
     def solve(self, target: PoseTarget, seed_q: np.ndarray, *, touching: tuple = (),
-              attempts: int | None = None) -> IkResult:
+              attempts: int | None = None, collisions: bool = True) -> IkResult:
         """Joint positions putting the tool at `target`, starting from `seed_q` (full q).
 
         `touching`: bodies the tool may touch at this pose (the button, the grasped cup);
@@ -161,14 +167,15 @@ class IkSolver:
             attempts = attempts or self.attempts
             for attempt in range(attempts):
                 initial = seed_q if attempt == 0 else self._perturbed(seed_q)
-                ok, q, message = self._solve_once(target, seed_q, initial)
+                ok, q, message = self._solve_once(target, seed_q, initial, collisions)
                 if ok:
                     elapsed = time.perf_counter() - started
-                    self.stats.times.append(elapsed)
+                    if collisions:
+                        self.stats.times.append(elapsed)
                     return IkResult(True, q, elapsed, attempt + 1)
                 best = best or (q, message)
             elapsed = time.perf_counter() - started
-            self.stats.failures += 1
+            self.stats.failures += collisions
             return IkResult(False, best[0], elapsed, attempts, best[1])
         finally:
             if filter_id is not None:

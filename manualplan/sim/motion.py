@@ -14,10 +14,12 @@ from typing import Callable
 import numpy as np
 
 from manualplan.sim.ik import IkSolver, PoseTarget
-from manualplan.sim.scene import GRIPPER_JOINT, Station
+from manualplan.sim.scene import GRIPPER_JOINT, TORSO_JOINT, Station
 
 JOINT_SPEED = 0.8        # rad/s (or m/s) the slowest-allowed joint moves between keyframes
 BASE_SPEED = 0.3         # m/s
+CAREFUL_SPEED = 0.5      # share of the speeds while carrying an object
+TORSO_SPEED = 0.05       # m/s: the torso lift is heavy and slow to track
 MIN_SEGMENT = 0.4        # s
 STRAIGHT_STEP = 0.03     # m between IK waypoints of a straight tool move
 
@@ -35,6 +37,7 @@ class Keyframe:
     touching: tuple = ()                  # bodies this pose may touch (left out of min distance)
     duration: float | None = None         # s; None: from the joint distance
     joint_offsets: tuple[tuple[str, float], ...] = ()   # added to the solved pose (turn a wrist)
+    careful: bool = False                 # carrying something: half speed, so it does not slip
 
 
 class MotionError(Exception):
@@ -62,6 +65,7 @@ class Knot:
     posture: np.ndarray            # actuated joint positions
     duration: float | None         # s from the previous knot; None: from the joint distance
     min_duration: float
+    speed_scale: float = 1.0
 
 
 def solve_keyframes(ctx: MotionContext, keyframes: list[Keyframe]) -> list[Knot]:
@@ -92,7 +96,8 @@ def solve_keyframes(ctx: MotionContext, keyframes: list[Keyframe]) -> list[Knot]
                     posture[station.actuated_index(joint)] += offset
             commanded = posture
             duration = None if frame.duration is None else frame.duration * share
-            knots.append(Knot(posture, duration, MIN_SEGMENT * share))
+            knots.append(Knot(posture, duration, MIN_SEGMENT * share,
+                              CAREFUL_SPEED if frame.careful else 1.0))
     return knots
 
 
@@ -141,15 +146,17 @@ def base_heading(station: Station, q_full: np.ndarray, target: PoseTarget) -> fl
 
 def segment_durations(start: np.ndarray, knots: list[Knot], station: Station) -> list[float]:
     base = [station.actuated_index(n) for n in ("x", "y")]
+    torso = station.actuated_index(TORSO_JOINT)
     durations, previous = [], start
     for knot in knots:
+        delta = np.abs(knot.posture - previous)
+        torso_time = delta[torso] / TORSO_SPEED
         if knot.duration is not None:
-            durations.append(knot.duration)
+            durations.append(max(knot.duration, torso_time))
         else:
-            delta = np.abs(knot.posture - previous)
-            arm_time = np.max(np.delete(delta, base)) / JOINT_SPEED
-            base_time = np.max(delta[base]) / BASE_SPEED
-            durations.append(max(knot.min_duration, arm_time, base_time))
+            arm_time = np.max(np.delete(delta, base + [torso])) / (JOINT_SPEED * knot.speed_scale)
+            base_time = np.max(delta[base]) / (BASE_SPEED * knot.speed_scale)
+            durations.append(max(knot.min_duration, arm_time, base_time, torso_time))
         previous = knot.posture
     return durations
 

@@ -50,10 +50,10 @@ class PdGains:
 # soft so a grasp squeezes instead of crushing through the object.
 DEFAULT_GAINS = {
     "base": PdGains(20000.0, 4000.0),
-    "torso": PdGains(20000.0, 2000.0),
+    "torso": PdGains(50000.0, 5000.0),
     "arm": PdGains(400.0, 40.0),
     "wrist": PdGains(100.0, 10.0),
-    "gripper": PdGains(25.0, 1.0),
+    "gripper": PdGains(60.0, 2.0),
     "head": PdGains(50.0, 5.0),
 }
 

@@ -99,15 +99,30 @@ def _classify(c: str) -> str:
     return visible[0] if visible else " "
 
 
+# HTML markup pasted with a manual from a web page: not text, so blank in the shadow. Only
+# lowercase names of real elements: `<START>` or `<A>` in a manual is a key's name.
+_HTML_TAG = re.compile(r"</?(?:a|abbr|b|big|blockquote|br|code|dd|div|dl|dt|em|font|h[1-6]|hr|"
+                       r"i|img|kbd|li|ol|p|pre|small|span|strong|sub|sup|table|tbody|td|th|"
+                       r"thead|tr|u|ul)(?:\s[^<>]*)?/?>")
+
+
 def shadow(text: str) -> str:
     """The shadow of `text`: same length, one classifying character per character."""
+    shade = _shadow_characters(text)
+    if "<" in text:
+        shade = _HTML_TAG.sub(lambda m: " " * len(m.group()), shade)
+    return shade
+
+
+def _shadow_characters(text: str) -> str:
     if text.isascii():
         return text.translate(_ASCII_SPACES)
     shade = [shadow_char(c) for c in text]
-    for i, c in enumerate(text):
-        if c in JOINERS and 0 < i < len(text) - 1 and shade[i - 1].isalnum() \
-                and shade[i + 1].isalnum():
-            shade[i] = "a"      # dropped from the token text by ptb_word, as a Cf character
+    if any(j in text for j in JOINERS):
+        for i, c in enumerate(text):
+            if c in JOINERS and 0 < i < len(text) - 1 and shade[i - 1].isalnum() \
+                    and shade[i + 1].isalnum():
+                shade[i] = "a"      # dropped from the token text by ptb_word, as a Cf character
     return "".join(shade)
 
 

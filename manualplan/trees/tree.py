@@ -192,25 +192,23 @@ class Tree:
 
     def to_ptb(self, i: int = 0) -> str:
         """One-line Penn Treebank brackets: `(NP (DT the) (NN cup))`."""
-        out: list[str] = []
-        labels, children = self.labels, self.children
-        stack: list[int | None] = [i]
-        while stack:
-            n = stack.pop()
-            if n is None:
-                out.append(")")
-                continue
-            if out and out[-1] != "(":
-                out.append(" ")
-            kids = children[n]
-            if not kids:
-                out.append(_escape(labels[n]))
-                continue
-            out.append("(")
-            out.append(_escape(labels[n]))
-            stack.append(None)
-            stack.extend(reversed(kids))
-        return "".join(out)
+        # One pass over the preorder range: a phrase opens as "(LABEL", a word is its
+        # text, and a phrase closes right after the last node it dominates.
+        names = self.memo(_PTB_NAMES, _ptb_names)
+        children, end = self.children, self.end
+        pieces: list[str] = []
+        open_ends: list[int] = []
+        for n in range(i, end[i]):
+            while open_ends and open_ends[-1] == n:
+                open_ends.pop()
+                pieces[-1] += ")"
+            if children[n]:
+                pieces.append("(" + names[n])
+                open_ends.append(end[n])
+            else:
+                pieces.append(names[n])
+        pieces[-1] += ")" * len(open_ends)
+        return " ".join(pieces)
 
     def pretty(self, i: int = 0, indent: str = "  ") -> str:
         """Indented brackets, one phrase per line, preterminals kept on one line."""
@@ -242,6 +240,13 @@ class Tree:
         if self._hash is None:
             self._hash = hash((self.labels, self.children))
         return self._hash
+
+
+_PTB_NAMES = "ptb-names"
+
+
+def _ptb_names(tree: Tree) -> tuple[str, ...]:
+    return tuple(map(_escape, tree.labels))
 
 
 def _escape(label: str) -> str:

@@ -63,6 +63,7 @@ def _annotate(node: Nested, parent: str, grandparent: str, vertical: int) -> Nes
             marks.append("POS")
         elif all(is_preterminal(k) for k in kids):
             marks.append("B")
+
     if label == "S" and not any(not isinstance(k, str) and k[0] == "NP" for k in kids):
         marks.append("G")
     if only_child and not is_preterminal(kids[0]):

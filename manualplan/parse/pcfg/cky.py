@@ -57,7 +57,8 @@ class CompiledGrammar:
         """Index layouts for `grammar`, with scores in `dtype` (the chart's dtype)."""
         n = len(grammar.symbols)
         b, bs = grammar.binary, grammar.binary_score.astype(dtype)
-        order = np.lexsort((b[:, 2], b[:, 0], b[:, 1]))  # by left, then parent, right
+        # by left child, then right: each left symbol's rules read the right cell in order
+        order = np.lexsort((b[:, 0], b[:, 2], b[:, 1]))
         left_sorted = b[order]
         by_parent = np.lexsort((b[:, 2], b[:, 1], b[:, 0]))
         parent_sorted = b[by_parent]

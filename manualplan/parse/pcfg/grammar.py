@@ -39,8 +39,13 @@ class Grammar:
         return {s: i for i, s in enumerate(self.symbols)}
 
     @classmethod
-    def train(cls, trees: Iterable[Nested], weights: Iterable[float] | None = None) -> "Grammar":
-        """From binarized trees (leaves under preterminals); symbols sorted for determinism."""
+    def train(cls, trees: Iterable[Nested], weights: Iterable[float] | None = None,
+              min_binary_count: float = 0.0) -> "Grammar":
+        """From binarized trees (leaves under preterminals); symbols sorted for determinism.
+
+        Binary rules seen less than `min_binary_count` times (weighted) are dropped before
+        normalizing: a smaller grammar to search, at the cost of rare constructions.
+        """
         binary: Counter = Counter()
         unary: Counter = Counter()
         tags: set[str] = set()
@@ -63,6 +68,8 @@ class Grammar:
                 stack.extend(kids)
         symbols = sorted({ROOT} | tags | {s for rule in binary for s in rule}
                          | {s for rule in unary for s in rule})
+        if min_binary_count > 0:
+            binary = Counter({k: c for k, c in binary.items() if c >= min_binary_count})
         return cls.from_counts(symbols, sorted(tags), binary, unary)
 
     @classmethod

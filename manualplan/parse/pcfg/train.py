@@ -5,11 +5,11 @@ imperatives generated from WSJ. Deterministic: fixed file order, sorted rule tab
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 from manualplan.parse.pcfg import corpus
 from manualplan.parse.pcfg.annotate import annotate, base_label, deannotate
-from manualplan.parse.pcfg.binarize import binarize
+from manualplan.parse.pcfg.binarize import binarize, binarize_head_outward
 from manualplan.parse.pcfg.grammar import Grammar
 from manualplan.parse.pcfg.imperatives import imperatives_from
 from manualplan.parse.pcfg.lexicon import Lexicon
@@ -17,28 +17,33 @@ from manualplan.parse.pcfg.model import ParserModel
 from manualplan.parse.pcfg.tagger import Tagger
 from manualplan.trees import Nested, Tree
 
-# Defaults chosen by measurement (WSJ 0170-0199 <= 25 tokens, instruction test split):
-# h=1 beat h=2 (84.3 vs 83.4 WSJ F1, and 1.5x faster); v=3 lost 2.3 F1 (sparse); the TMP-NP
-# split lost 0.4; generated imperatives lost 0.3 WSJ F1 and 0.6 instruction F1 once the
-# hand-checked instruction trees were in, so their weight is 0 (the generator stays for
-# experiments: `manualplan train-parser --imperative-weight W`).
+# Defaults chosen by measurement (WSJ 0170-0199 <= 25 tokens F1 / instruction test F1):
+# head-outward binarization with h=1 and the head's label in every intermediate symbol
+# 85.1 / 95.0, against left-to-right h=1 84.1 / 94.1, head-outward h=1 without the head
+# 82.7, h=2 84.8, h=3 84.1; vertical order 3 lost 2.3 (too sparse for 3,500 trees); the
+# TMP-NP and RIGHT-REC-NP splits lost 0.4 and 0.7; dropping singleton binary rules halves
+# the grammar (2.5x faster) but loses 0.9; dropping rules below P 0.001 loses 2.4. Instruction weight 3 beat 2, 5 and 8 on WSJ
+# without losing on instructions. Generated imperatives lost 0.3 WSJ / 0.6 instruction F1
+# once the hand-checked instruction trees were in, so their weight is 0 (the generator
+# stays for experiments: `manualplan train-parser --imperative-weight W`).
 MARKOV_H = 1
 
 
 @dataclass(frozen=True)
 class TrainingSettings:
-    instruction_weight: float = 8.0   # each hand-checked instruction tree counts this often
+    instruction_weight: float = 3.0   # each hand-checked instruction tree counts this often
     imperative_weight: float = 0.0    # each generated imperative (0: not used)
     markov_h: int = MARKOV_H
     markov_v: int = 2
     temporal_np: bool = False
+    min_binary_count: float = 0.0
+    head_outward: bool = True
+    keep_head: bool = True
     wsj_files: tuple[str, ...] = field(default=corpus.WSJ_TRAIN_FILES)
 
     def as_dict(self) -> dict:
-        return {"instruction_weight": self.instruction_weight,
-                "imperative_weight": self.imperative_weight, "markov_h": self.markov_h, "markov_v": self.markov_v,
-                "temporal_np": self.temporal_np,
-                "wsj_files": f"{self.wsj_files[0]}..{self.wsj_files[-1]}"}
+        settings = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "wsj_files"}
+        return dict(settings, wsj_files=f"{self.wsj_files[0]}..{self.wsj_files[-1]}")
 
 
 def training_set(settings: TrainingSettings, *, download: bool = False,
@@ -56,8 +61,13 @@ def training_set(settings: TrainingSettings, *, download: bool = False,
 
 def train_model(trees: Sequence[Nested], weights: Sequence[float],
                 settings: TrainingSettings, counts: dict | None = None) -> ParserModel:
-    annotated_trees = [binarize(annotate(t, settings.markov_v), settings.markov_h) for t in trees]
-    annotated = Grammar.train(annotated_trees, weights)
+    if settings.head_outward:
+        def binarizer(tree, h):
+            return binarize_head_outward(tree, h, settings.keep_head)
+    else:
+        binarizer = binarize
+    annotated_trees = [binarizer(annotate(t, settings.markov_v), settings.markov_h) for t in trees]
+    annotated = Grammar.train(annotated_trees, weights, settings.min_binary_count)
     annotated_lexicon = Lexicon.train((_tagged(t) for t in annotated_trees),
                                       annotated.tags, weights)
     plain_trees = [binarize(deannotate(t), settings.markov_h) for t in trees]

@@ -198,6 +198,67 @@ def parenthetical(tree: Tree) -> bool:
     return "-LRB-" in tree.words()
 
 
+NOUN_TAGS = {"NN", "NNS", "NNP", "NNPS"}
+
+
+def ing_head_noun(tree: Tree) -> bool:
+    """A noun phrase headed by an -ing noun: (NP (DT the) (JJ outer) (NN casing))."""
+    for np in _phrases(tree, "NP"):
+        kids = _kids(tree, np)
+        last = kids[-1]
+        if tree.labels[last] in NOUN_TAGS and _first_word(tree, last).endswith("ing") and len(kids) > 1:
+            return True
+    return False
+
+
+def coordinated_adverbs(tree: Tree) -> bool:
+    """(ADVP (RB completely) (CC and) (RB firmly))."""
+    return any(_labels(tree, _kids(tree, a)) == ["RB", "CC", "RB"] for a in _phrases(tree, "ADVP"))
+
+
+def purpose_with_coordinated_vps(tree: Tree) -> bool:
+    """(S (VP (TO to) (VP (VP ...) (CC and) (VP ...)))): one purpose clause, two actions."""
+    for vp in _phrases(tree, "VP"):
+        kids = _kids(tree, vp)
+        if len(kids) == 2 and tree.labels[kids[0]] == "TO" and tree.labels[kids[1]] == "VP":
+            inner = _labels(tree, _kids(tree, kids[1]))
+            if inner.count("VP") >= 2 and "CC" in inner:
+                return True
+    return False
+
+
+def clause_coordinated_with_own_subject(tree: Tree) -> bool:
+    """(S (S (VP ...)) (CC and) (S (NP ...) (VP (MD will) ...))): an action and its effect."""
+    s = _root_clause(tree)
+    kids = _kids(tree, s)
+    labels = _labels(tree, kids)
+    for i in range(len(labels) - 2):
+        if labels[i:i + 3] == ["S", "CC", "S"]:
+            first, second = kids[i], kids[i + 2]
+            if _labels(tree, _kids(tree, first))[:1] == ["VP"] and "NP" in _labels(tree, _kids(tree, second)):
+                return True
+    return False
+
+
+def up_to(tree: Tree) -> bool:
+    """(PP (IN up) (PP (TO to) NP))."""
+    for pp in _phrases(tree, "PP"):
+        kids = _kids(tree, pp)
+        if len(kids) == 2 and tree.labels[kids[0]] == "IN" and _first_word(tree, kids[0]) == "up" \
+                and tree.labels[kids[1]] == "PP" and _first_word(tree, kids[1]) == "to":
+            return True
+    return False
+
+
+def particle_before_object(tree: Tree) -> bool:
+    """(VP (VB Plug) (PRT (RP in)) (NP ...))."""
+    for vp in _phrases(tree, "VP"):
+        labels = _labels(tree, _kids(tree, vp))
+        if labels[:3] in (["VB", "PRT", "NP"], ["VBP", "PRT", "NP"]):
+            return True
+    return False
+
+
 CONSTRUCTIONS: dict[str, Callable[[Tree], bool]] = {
     "imperative": imperative,
     "coordinated verbs (shared object)": coordinated_verbs,
@@ -220,6 +281,12 @@ CONSTRUCTIONS: dict[str, Callable[[Tree], bool]] = {
     "fragment": fragment,
     "number (CD)": number,
     "parentheses": parenthetical,
+    "-ing head noun (the outer casing)": ing_head_noun,
+    "coordinated adverbs (completely and firmly)": coordinated_adverbs,
+    "purpose clause with coordinated VPs": purpose_with_coordinated_vps,
+    "VP and clause with its own subject (… and the lid will open)": clause_coordinated_with_own_subject,
+    "up to (PP (IN up) (PP (TO to) NP))": up_to,
+    "particle before the object (Plug in the toaster)": particle_before_object,
 }
 
 

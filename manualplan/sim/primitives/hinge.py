@@ -20,6 +20,7 @@ PUSH_DEPTH = 0.012       # m the fingertips lead the surface they push
 STANDOFF = 0.06
 SPEED = 0.5              # rad/s along the path
 PUSH_TILT = 1.2          # rad the gripper may point away from the push direction
+LET_GO_PUSH = 0.015      # m further along the path while the fingers open
 HELD_TILT = 0.4          # rad the gripper may turn on a held handle as the part swings
 
 
@@ -85,10 +86,18 @@ def _articulate(ctx, joint, raising, threshold, handle, push) -> Effect:
         frames += [Keyframe(f"move to {v:.2f}", at(X, tolerance=HELD_TILT), duration=segment,
                             touching=touching)
                    for v, X in zip(values[1:], poses[1:])]
+        # Opening fingers nudge the handle back: keep pressing on along the path meanwhile.
+        tangent = poses[-1].translation() - poses[-2].translation()
+        tangent /= max(np.linalg.norm(tangent), 1e-9)
+        pressing = replace(at(poses[-1], tolerance=HELD_TILT),
+                           position=tuple(poses[-1].translation() + LET_GO_PUSH * tangent))
         # Backing off may tilt the wrist: only getting clear matters.
-        back_off = replace(at(poses[-1], STANDOFF), approach_tolerance=0.6,
-                           fingers_perpendicular_to=None)
-        frames += [Keyframe("let go", gripper=GRIPPER_OPEN, duration=0.5),
+        away = np.asarray(pressing.position) - STANDOFF * np.asarray(pressing.approach)
+        back_off = replace(pressing, position=tuple(away), approach_tolerance=0.6,
+                           fingers_perpendicular_to=None, position_tolerance=0.025)
+        frames += [Keyframe("hold", duration=0.3),
+                   Keyframe("let go", pressing, gripper=GRIPPER_OPEN, duration=0.8,
+                            touching=touching),
                    Keyframe("back off", back_off, touching=touching)]
     else:
         def at(X, depth=PUSH_DEPTH):
@@ -102,7 +111,7 @@ def _articulate(ctx, joint, raising, threshold, handle, push) -> Effect:
                   Keyframe("touch", at(poses[0], 0.0), touching=touching)]
         frames += [Keyframe(f"push to {v:.2f}", at(X), duration=segment, touching=touching)
                    for v, X in zip(values[1:], poses[1:])]
-        back_off = replace(at(poses[-1], -STANDOFF), approach_tolerance=0.6)
+        back_off = replace(at(poses[-1], -STANDOFF), position_tolerance=0.025)
         frames += [Keyframe("back off", back_off, touching=touching)]
 
     extreme = [start]

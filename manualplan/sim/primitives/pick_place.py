@@ -19,6 +19,8 @@ LIFT = 0.10               # m
 OFF_SUPPORT = 0.03        # m the object must rise to count as picked
 SLIP = 0.02               # m the object may shift in the gripper while lifted
 UPRIGHT_DEG = 15.0
+SET_DOWN = -0.003              # m below the target height the tool goes before letting go
+CORRECTION_TOLERANCE = 0.003   # m of horizontal miss left uncorrected before lowering
 
 
 @dataclass(frozen=True)
@@ -104,7 +106,7 @@ def _pick(ctx, body, grasp_offset, approach, fingers_normal, lift, container) ->
     approach = first_reachable(ctx, candidates, approach_frames)
     run_keyframes(ctx, approach_frames(approach))
     held_offset = station.tool_pose().inverse().multiply(station.body_pose(body).translation())
-    run_keyframes(ctx, [Keyframe("lift", at(approach, up=lift), touching=(body,))])
+    run_keyframes(ctx, [Keyframe("lift", at(approach, up=lift), touching=(body,), careful=True)])
     station.settle(0.2)
     end = station.body_pose(body).translation()
     rise = end[2] - start.translation()[2]
@@ -147,22 +149,37 @@ def _place(ctx, body, target, region, from_above, near, upright_deg) -> Effect:
     level = (level / np.linalg.norm(level) if np.linalg.norm(level) > 0.2
              else horizontal_approach(station, tool_target))
 
-    def at(back=0.0, up=0.0):
+    def at(back=0.0, up=0.0, shift=np.zeros(3)):
         # Back off level (not along a tilted approach), so the carried object comes in
         # from in front of the appliance rather than through its top.
-        return side_grasp(tool_target - back * level, approach, fingers_normal=fingers_normal,
-                          up=up)
+        return side_grasp(tool_target + shift - back * level, approach,
+                          fingers_normal=fingers_normal, up=up)
 
     clearance = 0.06 if from_above else 0.015
     touching = (body, *near)
     run_keyframes(ctx, [
         Keyframe("before the target", at(back=PRE_GRASP, up=clearance), move_base=True,
-                 base_for=(at(up=clearance), at(up=0.008)), touching=touching),
+                 base_for=(at(up=clearance), at(up=SET_DOWN)), touching=touching, careful=True),
         Keyframe("over the target" if from_above else "slide in", at(up=clearance),
-                 touching=touching),
-        Keyframe("lower", at(up=0.008), touching=touching),
-        Keyframe("release", gripper=GRIPPER_OPEN, duration=0.6),
-        Keyframe("retreat", at(back=PRE_GRASP, up=0.02), touching=touching),
+                 touching=touching, careful=True),
+    ])
+    # Measured correction: the arm's tracking error and the grasp's give shift the object by
+    # a centimetre or two; move the tool by what the object still misses before lowering.
+    shift = np.zeros(3)
+    for _ in range(2):
+        miss = target - station.body_pose(body).translation()
+        miss[2] = 0.0
+        if np.linalg.norm(miss) < CORRECTION_TOLERANCE:
+            break
+        shift = shift + miss
+        run_keyframes(ctx, [Keyframe("correct", at(up=clearance, shift=shift),
+                                     touching=touching, careful=True)])
+    run_keyframes(ctx, [
+        # Down onto the support (a little into it: the grasp gives) so the support's friction
+        # holds the object while the fingers open, instead of a finger dragging it along.
+        Keyframe("lower", at(up=SET_DOWN, shift=shift), touching=touching, careful=True),
+        Keyframe("release", gripper=GRIPPER_OPEN, duration=1.0),
+        Keyframe("retreat", at(back=PRE_GRASP, up=0.02, shift=shift), touching=touching),
     ])
     station.settle(0.3)
     pose = station.body_pose(body)

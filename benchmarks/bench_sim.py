@@ -1,0 +1,133 @@
+"""Simulator speed: the real-time factor of each primitive and of Text 1 end to end, and the
+IK time per pose.
+
+    OMP_NUM_THREADS=1 MANUALPLAN_DRAKE_MODELS=../shared/drake_models \\
+        .venv/bin/python benchmarks/bench_sim.py [--only text1,press] [--no-peer]
+
+Real-time factor = simulated seconds / wall seconds for the whole step (IK, trajectory
+building, physics); "physics RTF" leaves the IK time out. Targets: RTF >= 1 at the defaults
+(aim 2), IK < 30 ms per pose.
+
+The peer, measured in the same run on the same scenario, is Drake's default plant settings
+(time step 1e-3 s, hydroelastic with fallback; SAP kept because the PR2's gripper couplers
+need it) against ours (time step 5e-3 s); ratios are ours / peer.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+os.environ.setdefault("MANUALPLAN_DRAKE_MODELS", str(ROOT.parent / "shared" / "drake_models"))
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+sys.path.insert(0, str(ROOT))
+
+from manualplan.plan.model import ActionKind, Location, ObjectRef, Plan, Step  # noqa: E402
+from manualplan.sim.executor import Executor  # noqa: E402
+from manualplan.sim.scene import StationConfig  # noqa: E402
+from manualplan.sim.world import load_world  # noqa: E402
+
+
+def step(kind, head, mods=(), location=None, id="s"):
+    loc = None
+    if location:
+        words = location[1].split()
+        loc = Location(location[0], ObjectRef(words[-1], tuple(words[:-1])))
+    return Step(id=id, sentence=1, action=kind, kind=ActionKind(kind),
+                object=ObjectRef(head, tuple(mods)), location=loc)
+
+
+def text1() -> Plan:
+    return Plan.from_json(json.loads((ROOT / "tests/data/plans/text1.json").read_text("utf-8")))
+
+
+# name -> (world, plan)
+SCENARIOS = {
+    "press": ("test_press", lambda: Plan("bench", None, (step("press", "key", ["Lock/Unlock"]),))),
+    "pick_place": ("test_pick_place", lambda: Plan("bench", None, (
+        step("pick", "cup", id="1"), step("place", "cup", location=("on", "target area"), id="2")))),
+    "lift_lower": ("test_lift", lambda: Plan("bench", None, (
+        step("lift", "facing", ["front"], id="1"), step("lower", "facing", ["front"], id="2")))),
+    "close": ("coffee_maker", lambda: Plan("bench", None, (
+        step("close", "cover", ["Hot", "Water", "Tank"]),))),
+    "turn": ("test_hinge", lambda: Plan("bench", None, (step("turn", "knob", ["timer"]),))),
+    "text1": ("thermos_pot", text1),
+}
+
+OURS = StationConfig()
+PEER = StationConfig(time_step=1e-3)
+
+
+@dataclass(frozen=True)
+class Run:
+    scenario: str
+    settings: str
+    ok: bool
+    statuses: str
+    sim_s: float
+    wall_s: float
+    ik_s: float
+    ik_ms: list[float]
+
+    @property
+    def rtf(self) -> float:
+        return self.sim_s / self.wall_s if self.wall_s else 0.0
+
+    @property
+    def physics_rtf(self) -> float:
+        return self.sim_s / max(self.wall_s - self.ik_s, 1e-9)
+
+
+def run(name: str, config: StationConfig, label: str) -> Run:
+    world_name, make_plan = SCENARIOS[name]
+    executor = Executor(load_world(ROOT / "worlds" / f"{world_name}.yaml"), config)
+    plan = make_plan()
+    started = time.perf_counter()
+    report = executor.run(plan)
+    wall = time.perf_counter() - started
+    ik = list(executor.ctx.ik_times)
+    return Run(name, label, report.ok, ",".join(s.status.value for s in report.steps),
+               report.sim_time, wall, sum(ik), [1000 * t for t in ik])
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--only", help="comma-separated scenarios: " + ", ".join(SCENARIOS))
+    parser.add_argument("--no-peer", action="store_true", help="skip the dt=1e-3 peer runs")
+    args = parser.parse_args(argv)
+    names = args.only.split(",") if args.only else list(SCENARIOS)
+    rows, ik_all = [], []
+    for name in names:
+        ours = run(name, OURS, f"ours dt={OURS.time_step:g}")
+        ik_all += ours.ik_ms
+        rows.append(ours)
+        if not args.no_peer:
+            rows.append(run(name, PEER, f"peer dt={PEER.time_step:g}"))
+    print(f"{'scenario':<11} {'settings':<16} {'ok':<5} {'sim s':>6} {'wall s':>7} {'RTF':>6} "
+          f"{'phys RTF':>8} {'IK ms/pose':>10}  statuses")
+    for r in rows:
+        ik = f"{statistics.mean(r.ik_ms):.1f}" if r.ik_ms else "-"
+        print(f"{r.scenario:<11} {r.settings:<16} {str(r.ok):<5} {r.sim_s:6.2f} {r.wall_s:7.2f} "
+              f"{r.rtf:6.2f} {r.physics_rtf:8.2f} {ik:>10}  {r.statuses}")
+    if not args.no_peer:
+        print("\nratios ours / peer (same scenario, same run):")
+        for ours, peer in zip(rows[::2], rows[1::2]):
+            print(f"  {ours.scenario:<11} RTF x{ours.rtf / max(peer.rtf, 1e-9):.2f}, "
+                  f"physics RTF x{ours.physics_rtf / max(peer.physics_rtf, 1e-9):.2f}")
+    if ik_all:
+        ik_sorted = sorted(ik_all)
+        print(f"\nIK per pose (ours, {len(ik_all)} solves incl. retries and base placement): "
+              f"median {statistics.median(ik_all):.1f} ms, mean {statistics.mean(ik_all):.1f} ms, "
+              f"p90 {ik_sorted[int(0.9 * (len(ik_sorted) - 1))]:.1f} ms  (target < 30 ms)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
