@@ -18,15 +18,25 @@ def read_text(path: str | Path) -> str:
         raise ManualplanError(f"{p}: is a directory, not a file") from None
     except OSError as e:
         raise ManualplanError(f"{p}: cannot read: {e.strerror}") from None
+    return decode_text(data, str(p))
+
+
+def read_stdin() -> str:
+    """Standard input as text, checked as `read_text` checks a file."""
+    import sys
+    return decode_text(sys.stdin.buffer.read(), "<stdin>")
+
+
+def decode_text(data: bytes, name: str) -> str:
+    """`data` as UTF-8 text (a BOM is dropped); a clear error for binary or non-UTF-8 bytes."""
     if b"\x00" in data[:8192]:
-        raise ManualplanError(f"{p}: looks like a binary file (it contains NUL bytes), not text")
+        raise ManualplanError(f"{name}: looks like a binary file (it contains NUL bytes), not text")
     try:
-        text = data.decode("utf-8-sig")
+        return data.decode("utf-8-sig")
     except UnicodeDecodeError as e:
         raise ManualplanError(
-            f"{p}: not valid UTF-8 (byte 0x{data[e.start]:02x} at offset {e.start}); "
+            f"{name}: not valid UTF-8 (byte 0x{data[e.start]:02x} at offset {e.start}); "
             "save the file as UTF-8") from None
-    return text
 
 
 def write_text(path: str | Path, text: str) -> None:

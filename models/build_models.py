@@ -387,17 +387,19 @@ def kcup() -> Model:
 
 
 def coffee_maker() -> Model:
-    # Footprint x in [-0.17, 0.13], y in [-0.12, 0.12]. A base plate with the drip tray at the
-    # front; a column at the back holding the hot water tank (cover on top); a head over the
-    # tray with the K-Cup housing (an open-topped pocket, 50 mm deep, 100 mm square: room for
-    # the PR2's fingertips beside a 50 mm pod) under the front facing. Kept low (cover hinge
-    # 0.29 m up) so the PR2 can push the open cover shut.
+    # Footprint x in [-0.17, 0.13], y in [-0.2, 0.12]. A base plate with the drip tray at the
+    # front; a column at the back; a head over the tray with the K-Cup housing (an open-topped
+    # pocket, 50 mm deep, 100 mm square: room for the PR2's fingertips beside a 50 mm pod)
+    # under the front facing; the hot water tank on the column's right (-y) side, low (0.25 m)
+    # and clear of the facing, so a gripper pushing its open cover shut never reaches over it.
     head = (0.165, 0.245)                 # the head's bottom and top
     column_top = 0.29
+    tank_top = 0.25                       # lower than the column: the PR2 reaches over it
     body = Link(
         "body",
-        (span_box("base_plate", (-0.17, 0.13), (-0.12, 0.12), (0.0, 0.03), DARK),
+        (span_box("base_plate", (-0.17, 0.13), (-0.2, 0.12), (0.0, 0.03), DARK),
          span_box("column", (-0.03, 0.13), (-0.12, 0.12), (0.03, column_top), DARK),
+         span_box("water_tank", (-0.03, 0.13), (-0.2, -0.12), (0.03, tank_top), GLASS),
          span_box("head_front", (-0.17, -0.15), (-0.12, 0.12), head, DARK),
          span_box("head_back", (-0.05, -0.03), (-0.12, 0.12), head, DARK),
          span_box("head_left", (-0.15, -0.05), (0.05, 0.12), head, DARK),
@@ -406,7 +408,7 @@ def coffee_maker() -> Model:
                   GREY)),
         4.0,
         frames=(Frame("kcup_housing", (-0.1, 0.0, head[1] - 0.05)),
-                Frame("hot_water_tank", (0.05, 0.0, 0.16))))
+                Frame("hot_water_tank", (0.05, -0.16, 0.14))))
     drip_tray = Link(
         "drip_tray", (span_box("tray", (-0.16, -0.04), (-0.07, 0.07), (0.03, 0.045), GREY),),
         0.2, frames=(Frame("dispense_area", (-0.1, 0.0, 0.045)),))
@@ -424,17 +426,16 @@ def coffee_maker() -> Model:
         frames=(Frame("facing_handle_grasp", (-0.155, 0.0, -0.01), PINCH_RPY),))
     facing_hinge = Joint("front_facing_hinge", "revolute", "body", "front_facing",
                          (0.0, 1.0, 0.0), 0.0, 1.5, 2.0)
-    # The tank cover is hinged at its front edge (set 3 cm behind the facing's hinge, so the
-    # two clear each other when both are up): open, its top faces the robot, which closes it
-    # by pushing that face forward and down.
-    cover_hinge_at = (0.0, 0.0, column_top)
+    # The tank cover is hinged at its front edge: open, its top faces the robot, which closes
+    # it by pushing that face forward and down.
+    cover_hinge_at = (-0.03, -0.16, tank_top)
     cover = Link(
         "tank_cover",
-        (Part("cover_plate", Box((0.13, 0.24, 0.015), (0.065, 0.0, 0.0075)), WHITE),
-         span_box("cover_handle", (0.105, 0.125), (-0.04, 0.04), (0.015, 0.035), WHITE)),
+        (Part("cover_plate", Box((0.16, 0.08, 0.015), (0.08, 0.0, 0.0075)), WHITE),
+         span_box("cover_handle", (0.125, 0.145), (-0.03, 0.03), (0.015, 0.035), WHITE)),
         0.15, xyz=cover_hinge_at, com_override=(0.0, 0.0, 0.0),
-        frames=(Frame("tank_cover_handle_grasp", (0.115, 0.0, 0.025), TOP_GRASP_RPY),
-                Frame("tank_cover_push_point", (0.05, 0.0, 0.015), TOP_GRASP_RPY)))
+        frames=(Frame("tank_cover_handle_grasp", (0.135, 0.0, 0.025), TOP_GRASP_RPY),
+                Frame("tank_cover_push_point", (0.045, 0.0, 0.015), TOP_GRASP_RPY)))
     cover_hinge = Joint("tank_cover_hinge", "revolute", "body", "tank_cover",
                         (0.0, -1.0, 0.0), 0.0, 1.3, 0.3)
     # The buttons sit low on the head's front, beside the facing (0.14 m wide), so a

@@ -7,6 +7,7 @@ import re
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from manualplan.errors import ManualplanError
@@ -142,3 +143,87 @@ def test_missing_corpus_message_and_download(monkeypatch):
     with pytest.raises(ManualplanError):
         corpus.wsj_trees(corpus.WSJ_TRAIN_FILES[:1], download=True, downloader=asked.append)
     assert asked == ["treebank"]
+
+
+def test_any_tokens_give_a_tree_over_exactly_those_tokens(parser):
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    token = st.text(st.characters(blacklist_categories=("Cs", "Zs", "Zl", "Zp", "Cc")),
+                    min_size=1, max_size=8).filter(lambda t: not any(c.isspace() for c in t))
+    common = st.sampled_from(["Press", "the", "button", ".", ",", "and", "to", "K-Cup", "``", "''",
+                              "-LRB-", "-RRB-", "n't", "BREWNOW", "2", "½"])
+
+    @settings(max_examples=40, deadline=None, derandomize=True)
+    @given(st.lists(st.one_of(common, token), min_size=1, max_size=10))
+    def check(tokens):
+        outcome = parser.parse(tokens)
+        assert outcome.tree.label == "ROOT"
+        assert outcome.tree.words() == tokens
+        assert len(outcome.tree.preterminals()) == len(tokens)
+        assert outcome.fallback == bool(outcome.warnings)
+
+    check()
+
+
+def test_model_identity_without_loading_numba():
+    """`import manualplan.parse.pcfg` and the model id must not load the CKY kernels."""
+    import subprocess
+    import sys
+    code = ("import sys\n"
+            "from manualplan.parse.backend import get_parser\n"
+            "p = get_parser('pcfg')\n"
+            "print(p.model, 'numba' in sys.modules)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.split()
+    assert out[1] == "False"
+    assert out[0] == PcfgParser.default_model_id() == PcfgParser.load_default().model
+
+
+def test_default_model_id_missing_file(monkeypatch, tmp_path):
+    from manualplan.parse.pcfg import parser as parser_module
+    monkeypatch.setattr(parser_module, "DEFAULT_MODEL_PATH", tmp_path / "none.npz")
+    with pytest.raises(ManualplanError, match="parser model not found"):
+        PcfgParser.default_model_id()
+
+
+def test_tag_pruning_keeps_whole_base_tags(parser):
+    stage = parser._annotated
+    lexicon = stage.lexicon
+    bases = [t.split("^")[0].split("~")[0] for t in lexicon.tags]
+    for position, word in enumerate(["the", "press", "running", "BREWNOW", "zyxquux"]):
+        full = np.isfinite(lexicon.log_emission(word, position))
+        pruned = np.isfinite(lexicon.log_emission(word, position, 1e-3))
+        assert pruned.any() and not (pruned & ~full).any()
+        kept = {b for b, keep in zip(bases, pruned) if keep}
+        # every split of a kept base tag that was possible stays possible
+        assert all(pruned[i] for i, b in enumerate(bases) if b in kept and full[i])
+    assert np.isfinite(lexicon.log_emission("the", 1)).sum() > \
+        np.isfinite(lexicon.log_emission("the", 1, 1e-3)).sum()
+
+
+def test_pruned_chart_without_parse_retries_full_chart(parser, monkeypatch):
+    from manualplan.parse.pcfg import cky
+    from manualplan.parse.pcfg import parser as parser_module
+    real = cky.viterbi
+    finite_counts = []
+
+    def first_fails(compiled, lex, goal=None):
+        finite_counts.append(int(np.isfinite(lex).sum()))
+        if len(finite_counts) == 1:
+            return -np.inf, None
+        return real(compiled, lex, goal)
+
+    monkeypatch.setattr(cky, "viterbi", first_fails)
+    monkeypatch.setattr(parser_module, "TAG_PRUNING", 1e-3)
+    outcome = parser.parse(["Press", "the", "button", "."])
+    assert outcome.fallback is False and outcome.warnings == ()
+    assert len(finite_counts) == 2 and finite_counts[1] > finite_counts[0]
+
+
+def test_unseen_prepositions_read_as_prepositions(parser):
+    from manualplan.parse.pcfg.lexicon import STAND_INS
+    lexicon = parser._plain.lexicon
+    assert all(lexicon.known(target) for target in STAND_INS.values())
+    tree = parser.parse("Place the pot beneath the spout .".split()).tree
+    assert "(PP (IN beneath) (NP (DT the) (NN spout)))" in tree.to_ptb()

@@ -8,7 +8,6 @@ import os
 import re
 from pathlib import Path
 
-import pytest
 
 from manualplan.cli.main import main
 from manualplan.parse.pcfg import PcfgParser, corpus, train

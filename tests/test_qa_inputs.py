@@ -297,12 +297,17 @@ def test_relabel_with_bars_and_bare_labels_still_works():
      [("Press", "Press"), ("START", "<START>"), ("then", "then"),
       ("Start/Pause", "<Start/Pause>"), (".", ".")]),
     ("Press <A>.", [("Press", "Press"), ("A", "<A>"), (".", ".")]),   # not the HTML <a>
+    # A lone <i> (never closed, no attributes) is an info key's name, not the HTML element.
+    ("Press the <i> button.", [("Press", "Press"), ("the", "the"), ("i", "<i>"),
+                               ("button", "button"), (".", ".")]),
+    ("Wipe it.<br>Dry it.", [("Wipe", "Wipe"), ("it", "it"), (".", "."), ("Dry", "Dry"),
+                             ("it", "it"), (".", ".")]),
     ("If a < b then c > d.", [("If", "If"), ("a", "a"), ("<", "<"), ("b", "b"), ("then", "then"),
                               ("c", "c"), (">", ">"), ("d", "d"), (".", ".")]),
 ])
 def test_markup_and_key_names_in_angle_brackets(text, expected):
     doc = segment(text)
-    assert [[(t.text, t.original) for t in s.tokens] for s in doc.sentences] == [expected]
+    assert [(t.text, t.original) for s in doc.sentences for t in s.tokens] == expected
     for s in doc.sentences:
         for t in s.tokens:
             assert text[t.span[0]:t.span[1]] == t.original
@@ -359,3 +364,54 @@ def test_compile_table_diagnostics_say_file_line_column(tmp_path, capsys):
     lines = render_table(plan, text).splitlines()
     assert "  m.txt:2:7: warning: sentence 2: no destination" in lines
     assert "  warning: document: no steps found in the document" in lines
+
+
+def test_an_invisible_character_in_a_pattern_name_is_shown():
+    # Once "uses the node 'p', which the pattern does not name ... names: p" (a zero-width
+    # space after the pattern's p made it another name that printed the same).
+    ops = parse_operations("prune p", source="r.rules", origin=(5, 9))
+    with pytest.raises(SourceError) as info:
+        compile_surgery(compile_pattern("S=p\u200b > VP"), ops, name="r.rules:r")
+    assert "expected one of the pattern's names: 'p\\u200b'" in str(info.value)
+
+
+@pytest.mark.parametrize("data, message", [
+    (b"\xe7\x9a(ROOT (S x))", "<stdin>: not valid UTF-8 (byte 0xe7 at offset 0)"),
+    (b"(ROOT\x00 (S x))", "<stdin>: looks like a binary file"),
+])
+def test_surgery_reads_stdin_with_the_checks_a_file_gets(tmp_path, capsys, monkeypatch, data,
+                                                         message):
+    # Binary stdin was once decoded with surrogate escapes: "word '\udce8#...' outside any tree".
+    import io
+    import sys
+    script = tmp_path / "s.ts"
+    script.write_text("S=p > VP\n\nprune p\n", encoding="utf-8")
+    monkeypatch.setattr(sys, "stdin", io.TextIOWrapper(io.BytesIO(data)))
+    code, out, err = run(["surgery", script, "-"], capsys)
+    assert code == 2 and out == "" and message in err
+
+
+def test_surgery_reads_a_tree_from_stdin_with_a_bom(tmp_path, capsys, monkeypatch):
+    import io
+    import sys
+    script = tmp_path / "s.ts"
+    script.write_text("S=p > VP\n\nprune p\n", encoding="utf-8")
+    monkeypatch.setattr(sys, "stdin", io.TextIOWrapper(io.BytesIO(
+        "\ufeff(ROOT (S (VP (VB go) (S (VP (VB x))))))".encode("utf-8"))))
+    code, out, _ = run(["surgery", script, "-"], capsys)
+    assert code == 0 and out == "(ROOT (S (VP (VB go))))\n"
+
+
+@pytest.mark.parametrize("expected_yaml, message", [
+    ("steps: [\n", "a.expected.yaml:2:1: error: not valid YAML"),
+    ("- a\n", "expected a mapping with 'steps'"),
+    ("steps:\n  - 42\n", "steps[0]: expected {sentence: N, action: VERB, object: HEAD}, got 42"),
+    ("steps:\n  - {sentence: x, action: press}\n", "steps[0]: expected {sentence: N"),
+    ("constraints: {a: 1}\n", "constraints: expected a list"),
+])
+def test_eval_compile_names_a_malformed_expected_file(tmp_path, capsys, expected_yaml, message):
+    # Each once ended in a yaml.ParserError / AttributeError traceback.
+    (tmp_path / "a.txt").write_text("Press the key.\n", encoding="utf-8")
+    (tmp_path / "a.expected.yaml").write_text(expected_yaml, encoding="utf-8")
+    code, out, err = run(["eval-compile", tmp_path], capsys)
+    assert code == 2 and message in err and "Traceback" not in err

@@ -94,3 +94,32 @@ def test_report_table_shows_the_failed_step_and_its_measurements():
     assert "step 2 failed: pick failed: not lifted" in table
     assert "rise_m: 0.0" in table
     assert report_of(Status.DONE, Status.SKIPPED).ok
+
+
+@pytest.mark.slow
+def test_record_writes_a_standalone_meshcat_replay(tmp_path, capsys):
+    pytest.importorskip("pydrake")
+    import os
+    drake_models = Path(os.environ.get("MANUALPLAN_DRAKE_MODELS", ROOT.parent / "shared/drake_models"))
+    if not (drake_models / "pr2_description").is_dir():
+        pytest.skip(f"no local drake_models at {drake_models} (the PR2 model)")
+    plan = json.loads(TEXT1.read_text(encoding="utf-8"))
+    plan["steps"] = plan["steps"][:1]                       # press the Lock/Unlock key
+    path, replay = tmp_path / "plan.json", tmp_path / "replay.html"
+    path.write_text(json.dumps(plan), encoding="utf-8")
+    assert simulate(path, "--world", ROOT / "worlds/test_press.yaml", "--drake-models",
+                    drake_models, "--record", replay) == 0
+    html = replay.read_text(encoding="utf-8")
+    assert html.lstrip().lower().startswith("<!doctype html") and "meshcat" in html.lower()
+    assert len(html) > 100_000                              # the recorded animation is in it
+    out = capsys.readouterr()
+    assert "done" in out.out and "localhost" in out.err
+
+
+def test_a_plan_without_steps_is_refused(tmp_path, capsys):
+    plan = json.loads(TEXT1.read_text(encoding="utf-8"))
+    plan["steps"] = []
+    path = tmp_path / "plan.json"
+    path.write_text(json.dumps(plan), encoding="utf-8")
+    assert simulate(path, "--world", THERMOS) == 2
+    assert "no steps" in capsys.readouterr().err

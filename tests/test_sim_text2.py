@@ -64,8 +64,9 @@ def test_text2_skips_what_a_pr2_cannot_do_with_reasons(text2_report):
     assert by_id["3.1"]["effect"]["measured"]["final"] >= 1.1
 
 
-KCUP_SLIPS = ("known bug: the K-Cup, pinched by its rim on the 45-degree grasp, slips out of "
-              "the gripper while carried in some runs, so step 4.1 fails and the rest is not run")
+KCUP_SLIPS = ("known bug: Text 2 does not yet run to its end on the current coffee maker "
+              "(last seen: step 8.1, closing the tank cover, found no reachable push stance "
+              "after the earlier steps; before that the K-Cup slipped from its 45-degree pinch)")
 
 
 @pytest.mark.xfail(reason=KCUP_SLIPS, strict=False)

@@ -42,7 +42,7 @@ manualplan:
       size: [0.1, 0.12, 0.03]
     hot_water_tank:
       frame: coffee_maker::hot_water_tank
-      size: [0.14, 0.22, 0.24]
+      size: [0.14, 0.07, 0.2]
     counter_top:
       frame: counter::top_surface
       size: [0.56, 1.36, 0.03]

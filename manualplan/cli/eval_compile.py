@@ -44,7 +44,7 @@ def run(args: argparse.Namespace) -> int:
     cache = ParseCache.default()
     scores = []
     for path in manuals:
-        expected = yaml.safe_load(read_text(path.with_suffix(".expected.yaml"))) or {}
+        expected = load_expected(path.with_suffix(".expected.yaml"))
         plan = compile_text(read_text(path), str(path), rules=rules, parser=parser, cache=cache).plan
         scores.append(score_plan(path.stem, plan, expected))
     totals = Totals(tuple(scores))
@@ -69,3 +69,37 @@ def run(args: argparse.Namespace) -> int:
     out.write(f"prohibitions: {ctp} of {cgold} found, {cpred - ctp} spurious\n")
     out.write(f"attribute errors on matched steps: {totals.attribute_errors}\n")
     return 0
+
+
+def load_expected(path: Path) -> dict:
+    """An expected-plan file, checked: `steps:` and `constraints:` lists of
+    `{sentence: N, action: VERB, object: HEAD?, ...}`; a clear error naming the file if not."""
+    import yaml
+
+    from manualplan.errors import ManualplanError, SourceError
+    from manualplan.io import read_text
+
+    text = read_text(path)
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        problem = getattr(e, "problem", None) or str(e)
+        if mark is None:
+            raise ManualplanError(f"{path}: not valid YAML: {problem}") from None
+        raise SourceError(f"not valid YAML: {problem}", source=str(path), text=text,
+                          line=mark.line + 1, column=mark.column + 1) from None
+    data = {} if data is None else data
+    if not isinstance(data, dict):
+        raise ManualplanError(f"{path}: expected a mapping with 'steps' (and 'constraints'), "
+                              f"got a {type(data).__name__}")
+    for key in ("steps", "constraints"):
+        items = data.get(key) or []
+        if not isinstance(items, list):
+            raise ManualplanError(f"{path}: {key}: expected a list")
+        for i, item in enumerate(items):
+            if not isinstance(item, dict) or "action" not in item \
+                    or not isinstance(item.get("sentence"), int):
+                raise ManualplanError(f"{path}: {key}[{i}]: expected {{sentence: N, action: "
+                                      f"VERB, object: HEAD}}, got {item!r}")
+    return data

@@ -29,16 +29,10 @@ def _span(tree, node: int) -> list:
 
 def run(args: argparse.Namespace) -> int:
     from manualplan.rules.matcher import compile_pattern
-    from manualplan.trees.ptb import TreeSyntaxError, read_tree_file, read_trees
+    from manualplan.trees.ptb import read_tree_file
 
     pattern = compile_pattern(args.pattern, source="<pattern>")
-    if args.treefile == "-":
-        text = sys.stdin.read()
-        trees = read_trees(text, "<stdin>")
-        if not trees:
-            raise TreeSyntaxError("no trees in the input", source="<stdin>", text=text)
-    else:
-        trees = read_tree_file(args.treefile)
+    trees = read_tree_file(args.treefile)
     write = sys.stdout.write
     total = 0
     for i, tree in enumerate(trees):

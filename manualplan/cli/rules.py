@@ -87,18 +87,10 @@ def run_test(args: argparse.Namespace) -> int:
 
 
 def run_trace(args: argparse.Namespace) -> int:
-    from manualplan.io import read_text
     from manualplan.rules.engine import load_rules
-    from manualplan.trees.ptb import read_trees
-    from manualplan.errors import ManualplanError
+    from manualplan.trees.ptb import read_tree_file
     ruleset = load_rules(args.rules)
-    if args.treefile == "-":
-        source, text = "<stdin>", sys.stdin.read()
-    else:
-        source, text = args.treefile, read_text(args.treefile)
-    trees = read_trees(text, source)
-    if not trees:
-        raise ManualplanError(f"{source}: no trees in this file")
+    trees = read_tree_file(args.treefile)
     for number, tree in enumerate(trees, 1):
         result = ruleset.run(tree)
         if args.json:

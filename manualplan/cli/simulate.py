@@ -80,6 +80,8 @@ def station_config(args: argparse.Namespace, meshcat):
 
 def run(args: argparse.Namespace) -> int:
     plan = load_plan(args.plan)
+    if not plan.steps:
+        raise ManualplanError(f"{args.plan}: the plan has no steps to simulate")
     from manualplan.sim.world import load_world
 
     world = load_world(args.world)

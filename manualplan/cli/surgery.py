@@ -28,22 +28,16 @@ def add_parser(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from manualplan.errors import ManualplanError
     from manualplan.io import read_text
     from manualplan.rules.surgeon import apply_surgeries, read_tsurgeon_script
-    from manualplan.trees.ptb import TreeSyntaxError, read_tree_file, read_trees
+    from manualplan.trees.ptb import read_tree_file
 
     surgeries = read_tsurgeon_script(read_text(args.script), source=args.script)
     if not surgeries:
-        from manualplan.errors import ManualplanError
         raise ManualplanError(f"{args.script}: no surgery in this script (expected a Tregex "
                               "pattern, a blank line, then operations)")
-    if args.treefile == "-":
-        text = sys.stdin.read()
-        trees = read_trees(text, "<stdin>")
-        if not trees:
-            raise TreeSyntaxError("no trees in the input", source="<stdin>", text=text)
-    else:
-        trees = read_tree_file(args.treefile)
+    trees = read_tree_file(args.treefile)
     write = sys.stdout.write
     for tree in trees:
         result = apply_surgeries(tree, surgeries)

@@ -17,6 +17,7 @@ import functools
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from types import MappingProxyType
 from typing import Any
 
 from manualplan.errors import ManualplanError, SourceError
@@ -52,6 +53,10 @@ class Rule:
     @property
     def name(self) -> str:
         return self.spec.name
+
+    @functools.cached_property
+    def claim_names(self) -> tuple[str, ...]:
+        return tuple(name for name, _ in self.spec.claims)
 
 
 @dataclass(frozen=True)
@@ -220,7 +225,7 @@ def _run_emit_stage(stage: Stage, tree: Tree, positions: tuple[int, ...],
 
     claimed: dict[int, str] = {}
     for rule in stage.rules:
-        claim_names = [name for name, _ in rule.spec.claims]
+        claim_names = rule.claim_names
         claims_now: dict[int, str] = {}
         seen: set[tuple] = set()
         for sequence, match in enumerate(rule.pattern.matches(tree)):
@@ -255,7 +260,9 @@ def _run_emit_stage(stage: Stage, tree: Tree, positions: tuple[int, ...],
                             column=f.where.column,
                             expected=f"`{f.name}={f.node}?` to allow an unbound node")
                 anchor = span_of(match.node)
-                record = Record(emit.type, rule.id, stage.name, anchor, fields)
+                # `fields` is ours alone: wrap it rather than have Record copy it.
+                record = Record(emit.type, rule.id, stage.name, anchor,
+                                MappingProxyType(fields))
                 keyed.append(((anchor.first_leaf, rule.order, sequence, emit_index), record))
                 if fired is not None:
                     fired.append(Firing(stage.name, rule.id, anchor, anchor.ptb,

@@ -72,11 +72,16 @@ _CACHE_LIMIT = 200_000
 class _LabelTable(dict):
     """label -> does it pass, filled on first sight: one dict lookup per node afterwards."""
 
-    __slots__ = ("decide",)
+    __slots__ = ("decide", "token")
 
     def __init__(self, decide: Callable[[str], bool]):
         super().__init__()
         self.decide = decide
+        self.token = object()     # this table's key in a tree's memo (a dict is unhashable)
+
+    def any_of(self, tree: Tree) -> bool:
+        """Does any node of `tree` pass? One lookup per distinct label."""
+        return any(map(self.__getitem__, tree.label_index()))
 
     def __missing__(self, label: str) -> bool:
         if len(self) > _CACHE_LIMIT:  # words are unbounded; labels are not
@@ -156,6 +161,28 @@ def _compile_node(node: NodePattern) -> _Compiled:
     search = re.compile(d.label.regex).search if groups else None
     cgen = cond.gen if cond is not None else None
 
+    if name is not None and link is None and not groups:
+        # The usual binding node, `NP=object`: bind the name, run the condition, unbind.
+        def gen(t, n, names, vars_):
+            if not test(t, n):
+                return
+            current = names.get(name)
+            if current is None:
+                names[name] = n
+                try:
+                    if cgen is None:
+                        yield
+                    else:
+                        yield from cgen(t, n, names, vars_)
+                finally:
+                    del names[name]
+            elif current == n:
+                if cgen is None:
+                    yield
+                else:
+                    yield from cgen(t, n, names, vars_)
+        return _Compiled(gen)
+
     def gen(t, n, names, vars_):
         if not test(t, n):
             return
@@ -228,10 +255,21 @@ def _compile_related(c: RelatedTo) -> _Compiled:
         cands = rel.candidates(r.op, r.index)
     target = _compile_node(c.target)
     tgen = target.gen
+    d = c.target.description
+    own = (_label_test(d.label, d.negated, d.basic_category)
+           if d.label is not None and d.label.kind != "root" else None)
 
-    def gen(t, n, names, vars_):
-        for m in cands(t, n):
-            yield from tgen(t, m, names, vars_)
+    if own is None:
+        def gen(t, n, names, vars_):
+            for m in cands(t, n):
+                yield from tgen(t, m, names, vars_)
+    else:
+        # The target's label test first: no generator is made for a candidate it rejects.
+        def gen(t, n, names, vars_):
+            labels = t.labels
+            for m in cands(t, n):
+                if own[labels[m]]:
+                    yield from tgen(t, m, names, vars_)
 
     if not target.pure:
         return _Compiled(gen)
@@ -321,29 +359,50 @@ def _compile_and(parts: list[_Compiled]) -> _Compiled:
                 yield
         return _Compiled(gen, count, exists)
 
-    # Pure conjuncts are checked first (cheap, and they prune), then the ways are
-    # enumerated in pattern order so matches come out in Tregex's order.
+    # Pure conjuncts are checked first (cheap, and they prune) and counted once per node
+    # (they read no bindings); then the ways are enumerated in pattern order so matches
+    # come out in Tregex's order: a pure part counting k ways repeats what follows it k times.
     pure_tests = [p.exists for p in parts if p.pure]
+    pure_counts = [(i, p.count) for i, p in enumerate(parts) if p.pure]
+    impure = [p.gen for p in parts if not p.pure]
     steps = [(p.pure, p.count if p.pure else p.gen) for p in parts]
     last = len(steps)
 
-    def walk(i, t, n, names, vars_):
+    def chain(j, t, n, names, vars_):
+        g = impure[j]
+        if j == len(impure) - 1:
+            yield from g(t, n, names, vars_)
+        else:
+            for _ in g(t, n, names, vars_):
+                yield from chain(j + 1, t, n, names, vars_)
+
+    def walk(i, counts, t, n, names, vars_):
         if i == last:
             yield
             return
         is_pure, f = steps[i]
         if is_pure:
-            for _ in range(f(t, n)):
-                yield from walk(i + 1, t, n, names, vars_)
+            for _ in range(counts[i]):
+                yield from walk(i + 1, counts, t, n, names, vars_)
         else:
             for _ in f(t, n, names, vars_):
-                yield from walk(i + 1, t, n, names, vars_)
+                yield from walk(i + 1, counts, t, n, names, vars_)
 
     def gen(t, n, names, vars_):
         for test in pure_tests:
             if not test(t, n):
                 return
-        yield from walk(0, t, n, names, vars_)
+        counts = {}
+        for i, f in pure_counts:
+            k = f(t, n)
+            if not k:
+                return
+            if k != 1:
+                counts[i] = k
+        if not counts:          # the usual case: every pure part holds in exactly one way
+            yield from chain(0, t, n, names, vars_)
+        else:
+            yield from walk(0, [counts.get(i, 1) for i in range(last)], t, n, names, vars_)
     return _Compiled(gen)
 
 
@@ -520,6 +579,11 @@ def _possibility_check(alternatives: tuple[NodePattern, ...]):
     checks = []
     for alternative in alternatives:
         required = _required_labels(alternative)
+        d = alternative.description
+        if d.label is not None and d.label.kind == "exact" and not d.negated \
+                and not d.basic_category:
+            # The match roots are looked up by this label already (`_root_candidates`).
+            required.remove((d.label, False, False))
         if not required:
             return None
         exact = tuple(frozenset(label.alternatives) for label, negated, basic in required
@@ -529,19 +593,24 @@ def _possibility_check(alternatives: tuple[NodePattern, ...]):
                        if not (label.kind == "exact" and not negated and not basic))
         checks.append((exact, tables))
 
-    def passes(index: dict, exact, tables) -> bool:
+    def passes(t: Tree, exact, tables) -> bool:
+        index = t._label_index
+        if index is None:
+            index = t.label_index()
+        keys = index.keys()
         for labels in exact:
-            if index.keys().isdisjoint(labels):
+            if keys.isdisjoint(labels):
                 return False
-        for table in tables:        # one cached lookup per distinct label of the tree
-            if not any(map(table.__getitem__, index)):
+        for table in tables:
+            # Whether some label passes a regex test is kept on the tree: rules share tests.
+            if not t.memo(table.token, table.any_of):
                 return False
         return True
 
     if len(checks) == 1:
         (exact, tables), = checks
-        return lambda t: passes(t.label_index(), exact, tables)
-    return lambda t: any(passes(t.label_index(), e, tb) for e, tb in checks)
+        return lambda t: passes(t, exact, tables)
+    return lambda t: any(passes(t, e, tb) for e, tb in checks)
 
 
 class Pattern:

@@ -191,12 +191,22 @@ def align_words(before: Sequence[str], after: Sequence[str]) -> tuple[int, ...]:
 def node_span(tree: Tree, node: int, positions: Sequence[int]) -> NodeSpan:
     """The NodeSpan of `node` in `tree`; `positions` maps its leaves to sentence positions."""
     lo, hi = tree.leaf_lo[node], tree.leaf_hi[node]
-    leaves = tree.leaf_nodes[lo:hi + 1]
-    words = tuple(tree.labels[n] for n in leaves)
-    tags = tuple(_tag(tree, n) for n in leaves)
-    known = [p for p in positions[lo:hi + 1] if p != NO_POSITION]
+    labels = tree.labels
+    words = tuple(map(labels.__getitem__, tree.leaf_nodes[lo:hi + 1]))
+    tags = tree.memo(_LEAF_TAGS, _leaf_tags)[lo:hi + 1]
+    known = positions[lo:hi + 1]
+    if NO_POSITION in known:
+        known = [p for p in known if p != NO_POSITION]
     first, last = (min(known), max(known)) if known else (NO_POSITION, NO_POSITION)
     return NodeSpan.lazy(tree, node, first, last, words, tags)
+
+
+_LEAF_TAGS = "leaf-tags"
+
+
+def _leaf_tags(tree: Tree) -> tuple[str, ...]:
+    """Each leaf's part-of-speech tag, by leaf position ('' where it has no preterminal)."""
+    return tuple(_tag(tree, n) for n in tree.leaf_nodes)
 
 
 def _tag(tree: Tree, leaf: int) -> str:

@@ -165,7 +165,7 @@ def _expected_variable(variables: Iterable[str]) -> str:
 
 def _unknown(ref: NodeName, known: Iterable[str], surgery: str, verb: str) -> ManualplanError:
     # repr() for names holding invisible characters (a zero-width space looks like nothing).
-    shown = f"'{ref.name}'" if ref.name.isprintable() else repr(ref.name)
+    shown = f"'{ref.name}'" if ref.name.isprintable() else repr(ref.name)  # see _shown
     return _located(ref.where, surgery, f"{verb} the node {shown}, which the pattern "
                                         f"does not name", _expected_name(known))
 
@@ -174,7 +174,13 @@ def _expected_name(known: Iterable[str]) -> str:
     known = sorted(known)
     if not known:
         return "a node the pattern names with =name (this pattern names none)"
-    return f"one of the pattern's names: {', '.join(known)}"
+    return f"one of the pattern's names: {', '.join(_shown(n) for n in known)}"
+
+
+def _shown(name: str) -> str:
+    """`name` as written, or its repr when it holds an invisible character: 'p\u200b' must
+    not look like the `p` it is not."""
+    return name if name.isprintable() else repr(name)
 
 
 def _located(where: Where | None, surgery: str, message: str,
@@ -303,20 +309,24 @@ def _nodes_of(tree: Tree) -> list[_Node]:
 def _to_tree(root: _Node) -> tuple[Tree, list[_Node]]:
     """The Tree of `root`, and its nodes in preorder (so index i is the Tree's node i)."""
     order: list[_Node] = []
+    labels: list[str] = []
+    counts: list[int] = []
     try:
-        nested = _nested(root, order)
+        _preorder(root, order, labels, counts)
     except RecursionError:
         order = []
-        nested = _nested_iteratively(root, order)
-    return Tree(nested), order
+        return Tree(_nested_iteratively(root, order)), order
+    return Tree.from_preorder(labels, counts), order
 
 
-def _nested(node: _Node, order: list[_Node]) -> Nested:
+def _preorder(node: _Node, order: list[_Node], labels: list[str], counts: list[int]) -> None:
     # Recursion is the fast way in Python; very deep trees fall back to the loop below.
     order.append(node)
-    if not node.kids:
-        return node.label
-    return (node.label, [_nested(k, order) for k in node.kids])
+    labels.append(node.label)
+    kids = node.kids
+    counts.append(len(kids))
+    for k in kids:
+        _preorder(k, order, labels, counts)
 
 
 def _nested_iteratively(root: _Node, order: list[_Node]) -> Nested:

@@ -106,19 +106,24 @@ class IkSolver:
         return [g for body in bodies if body.model_instance() != self.station.robot
                 for g in plant.GetCollisionGeometriesForBody(body)]
 
-    def solve_placing_base(self, targets, seed_q: np.ndarray, heading: float, *,
+    def solve_placing_base(self, targets, seed_q: np.ndarray, heading, *,
                            touching: tuple = ()) -> IkResult:
         """Stand the base where every pose in `targets` (one PoseTarget or several) is within
         comfortable reach, facing `heading` (rad, world yaw); tries the base offsets in order
-        and returns the solution for the first target."""
+        and returns the solution for the first target. `heading` may be several yaws, tried
+        in order."""
         targets = (targets,) if isinstance(targets, PoseTarget) else tuple(targets)
         started = time.perf_counter()
-        anchor = targets[-1].position      # the deepest pose: the hardest to reach
         result = first = None
         torso_now = seed_q[self.torso_start]
-        stances = [(torso, offset) for torso in dict.fromkeys((torso_now, TORSO_HIGH))
-                   for offset in BASE_OFFSETS]
-        for torso, (forward, side) in stances:
+        torso_home = self.station.home_actuated_positions()[self.station.actuated_index(TORSO_JOINT)]
+        # Measured from the deepest pose (the hardest to reach) first, then from the first.
+        anchors = dict.fromkeys((tuple(targets[-1].position), tuple(targets[0].position)))
+        headings = (heading,) if np.isscalar(heading) else tuple(heading)
+        stances = [(torso, yaw, anchor, offset)
+                   for torso in dict.fromkeys((torso_now, torso_home, TORSO_HIGH))
+                   for yaw in headings for anchor in anchors for offset in BASE_OFFSETS]
+        for torso, heading, anchor, (forward, side) in stances:
             c, s = np.cos(heading), np.sin(heading)
             q = seed_q.copy()
             q[self.base_starts] = (anchor[0] - c * forward + s * side,

@@ -66,6 +66,7 @@ class Knot:
     duration: float | None         # s from the previous knot; None: from the joint distance
     min_duration: float
     speed_scale: float = 1.0
+    converge: bool = False         # wait here until the robot has caught up (after a stance move)
 
 
 def solve_keyframes(ctx: MotionContext, keyframes: list[Keyframe]) -> list[Knot]:
@@ -97,7 +98,8 @@ def solve_keyframes(ctx: MotionContext, keyframes: list[Keyframe]) -> list[Knot]
             commanded = posture
             duration = None if frame.duration is None else frame.duration * share
             knots.append(Knot(posture, duration, MIN_SEGMENT * share,
-                              CAREFUL_SPEED if frame.careful else 1.0))
+                              CAREFUL_SPEED if frame.careful else 1.0,
+                              converge=frame.move_base and k == len(solved or [None]) - 1))
     return knots
 
 
@@ -117,9 +119,13 @@ def _placed(ctx: MotionContext, frame: Keyframe, q_full: np.ndarray) -> np.ndarr
     later = frame.base_for or ()
     later = (later,) if isinstance(later, PoseTarget) else tuple(later)
     targets = (frame.target, *later)
-    heading = base_heading(ctx.station, q_full, targets[-1])
+    # The yaw the motion suggests, then square to the scene as the robot started (facing
+    # the counter): a base turned towards a target off to the side can hit the counter.
+    start_yaw = ctx.station.config.robot_base[2]
+    headings = tuple(dict.fromkeys((base_heading(ctx.station, q_full, targets[-1]),
+                                    base_heading(ctx.station, q_full, targets[0]), start_yaw)))
     return _checked(ctx, frame, frame.target, ctx.ik.solve_placing_base(
-        targets, q_full, heading, touching=frame.touching))
+        targets, q_full, headings, touching=frame.touching))
 
 
 def _straight_line(ctx: MotionContext, frame: Keyframe, q_full: np.ndarray) -> list[np.ndarray]:
@@ -135,13 +141,16 @@ def _straight_line(ctx: MotionContext, frame: Keyframe, q_full: np.ndarray) -> l
 
 
 def base_heading(station: Station, q_full: np.ndarray, target: PoseTarget) -> float:
-    """World yaw the base should face for `target`: along a horizontal approach, else from
-    the base towards the target."""
-    if target.approach is not None and np.hypot(*target.approach[:2]) > 0.5:
-        return float(np.arctan2(target.approach[1], target.approach[0]))
+    """World yaw the base should face for `target`: along a horizontal approach that points
+    away from the robot, else from the base towards the target."""
     x, y = (q_full[station.plant.GetJointByName(n, station.robot).position_start()]
             for n in ("x", "y"))
-    return float(np.arctan2(target.position[1] - y, target.position[0] - x))
+    towards = np.array([target.position[0] - x, target.position[1] - y])
+    if target.approach is not None:
+        level = np.asarray(target.approach[:2], float)
+        if np.linalg.norm(level) > 0.5 and level @ towards > 0:
+            return float(np.arctan2(level[1], level[0]))
+    return float(np.arctan2(towards[1], towards[0]))
 
 
 def segment_durations(start: np.ndarray, knots: list[Knot], station: Station) -> list[float]:
@@ -175,8 +184,17 @@ def run_keyframes(ctx: MotionContext, keyframes: list[Keyframe],
     """Solve and play `keyframes`; returns the duration of the motion (s)."""
     station = ctx.station
     knots = solve_keyframes(ctx, keyframes)
-    start = station.commanded_positions()
-    durations = segment_durations(start, knots, station)
-    trajectory = joint_trajectory(station.time, start, [k.posture for k in knots], durations)
-    station.play(trajectory, monitor=monitor)
-    return float(np.sum(durations))
+    total = 0.0
+    # A stance move (base, torso) is played on its own and waited out: the heavy joints lag,
+    # and a grasp that starts before they arrive closes on air.
+    while knots:
+        cut = next((i + 1 for i, k in enumerate(knots) if k.converge), len(knots))
+        piece, knots = knots[:cut], knots[cut:]
+        start = station.commanded_positions()
+        durations = segment_durations(start, piece, station)
+        trajectory = joint_trajectory(station.time, start, [k.posture for k in piece], durations)
+        station.play(trajectory, monitor=monitor)
+        total += float(np.sum(durations))
+        if piece[-1].converge:
+            total += station.converge(monitor=monitor)
+    return total

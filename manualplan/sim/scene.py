@@ -300,6 +300,18 @@ class Station:
             if monitor is not None:
                 monitor(self)
 
+    def converge(self, tolerance: float = 0.003, timeout: float = 1.5, monitor=None) -> float:
+        """Hold the command until base, torso and right arm are within `tolerance` (m or rad)
+        of it, or `timeout` s passed; returns the time waited."""
+        start = self.time
+        tracked = [k for k, j in enumerate(self.actuated_joints) if j.name() in IK_JOINTS]
+        while self.time - start < timeout:
+            error = np.abs(self.commanded_positions() - self.actuated_positions())[tracked]
+            if error.max() < tolerance:
+                break
+            self.settle(0.05, monitor=monitor)
+        return self.time - start
+
     def contact_bodies(self) -> set[tuple[str, str]]:
         """Pairs of (model instance name/body name) in contact now."""
         results = self.plant.get_contact_results_output_port().Eval(self.plant_context)

@@ -101,17 +101,33 @@ def _classify(c: str) -> str:
 
 # HTML markup pasted with a manual from a web page: not text, so blank in the shadow. Only
 # lowercase names of real elements: `<START>` or `<A>` in a manual is a key's name.
-_HTML_TAG = re.compile(r"</?(?:a|abbr|b|big|blockquote|br|code|dd|div|dl|dt|em|font|h[1-6]|hr|"
-                       r"i|img|kbd|li|ol|p|pre|small|span|strong|sub|sup|table|tbody|td|th|"
-                       r"thead|tr|u|ul)(?:\s[^<>]*)?/?>")
+# An opening tag counts as markup only if it has attributes or its element is closed somewhere
+# (`<b>Start</b>`): a lone `<i>` may be the name of an info key.
+_HTML_TAG = re.compile(r"<(?P<close>/)?(?P<name>a|abbr|b|big|blockquote|br|code|dd|div|dl|dt|em|"
+                       r"font|h[1-6]|hr|i|img|kbd|li|ol|p|pre|small|span|strong|sub|sup|table|"
+                       r"tbody|td|th|thead|tr|u|ul)(?P<rest>\s[^<>]*)?(?P<empty>/)?>")
+_VOID_ELEMENTS = frozenset({"br", "hr", "img"})
 
 
 def shadow(text: str) -> str:
     """The shadow of `text`: same length, one classifying character per character."""
     shade = _shadow_characters(text)
     if "<" in text:
-        shade = _HTML_TAG.sub(lambda m: " " * len(m.group()), shade)
+        shade = _blank_markup(shade)
     return shade
+
+
+def _blank_markup(shade: str) -> str:
+    tags = list(_HTML_TAG.finditer(shade))
+    if not tags:
+        return shade
+    closed = {m.group("name") for m in tags if m.group("close")}
+    chars = list(shade)
+    for m in tags:
+        if m.group("close") or m.group("rest") or m.group("empty") \
+                or m.group("name") in closed or m.group("name") in _VOID_ELEMENTS:
+            chars[m.start():m.end()] = " " * (m.end() - m.start())
+    return "".join(chars)
 
 
 def _shadow_characters(text: str) -> str:

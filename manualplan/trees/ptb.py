@@ -73,11 +73,13 @@ def read_tree(text: str, source: str = "<string>") -> Tree:
 
 
 def read_tree_file(path: str) -> list[Tree]:
-    from manualplan.io import read_text
-    text = read_text(path)
-    trees = read_trees(text, path)
+    """Every tree in the file at `path` (`-`: standard input); at least one, or an error."""
+    from manualplan.io import read_stdin, read_text
+    source = "<stdin>" if path == "-" else path
+    text = read_stdin() if path == "-" else read_text(path)
+    trees = read_trees(text, source)
     if not trees:
-        raise TreeSyntaxError("no trees in this file", source=path, text=text)
+        raise TreeSyntaxError("no trees in this input", source=source, text=text)
     return trees
 
 

@@ -22,54 +22,89 @@ from typing import Union
 # A nested tree: a leaf is its word (a str); an inner node is (label, [children]).
 Nested = Union[str, tuple[str, list["Nested"]]]
 
+_UNBUILT = object()
+
 
 class Tree:
     __slots__ = ("labels", "parent", "children", "end", "depth", "leaf_lo", "leaf_hi",
                  "child_index", "leaf_nodes", "_label_index", "_hash", "_memo")
 
     def __init__(self, nested: Nested):
+        # Flatten to preorder (label, number of children) with a loop, not recursion, so
+        # deep trees do not hit Python's recursion limit.
         labels: list[str] = []
-        parent: list[int] = []
-        children: list[list[int]] = []
-        depth: list[int] = []
-        child_index: list[int] = []
-        leaf_nodes: list[int] = []
-        # Iterative preorder walk: deep trees must not hit Python's recursion limit.
-        stack: list[tuple[Nested, int, int, int]] = [(nested, -1, 0, 0)]
+        counts: list[int] = []
+        stack: list[Nested] = [nested]
         while stack:
-            node, par, dep, idx = stack.pop()
-            me = len(labels)
-            parent.append(par)
-            depth.append(dep)
-            child_index.append(idx)
-            children.append([])
-            if par >= 0:
-                children[par].append(me)
-            if isinstance(node, str) or not node[1]:
-                # A childless node, `(baz)`, is a leaf, as Stanford's reader takes it.
-                labels.append(node if isinstance(node, str) else node[0])
-                leaf_nodes.append(me)
+            node = stack.pop()
+            if isinstance(node, str):
+                labels.append(node)
+                counts.append(0)
             else:
+                # A childless node, `(baz)`, is a leaf, as Stanford's reader takes it.
                 label, kids = node
                 labels.append(label)
-                for k in range(len(kids) - 1, -1, -1):
-                    stack.append((kids[k], me, dep + 1, k))
+                counts.append(len(kids))
+                stack.extend(reversed(kids))
+        self._fill(labels, counts)
+
+    @classmethod
+    def from_preorder(cls, labels: Sequence[str], child_counts: Sequence[int]) -> "Tree":
+        """The tree whose nodes, in preorder, carry `labels` and have `child_counts[i]`
+        children each (0: a leaf). Faster than building a nested value first."""
+        if len(labels) != len(child_counts) or not labels:
+            raise ValueError("a tree needs one child count per label, and at least one node")
+        tree = cls.__new__(cls)
+        tree._fill(list(labels), child_counts)
+        return tree
+
+    def _fill(self, labels: list[str], counts: Sequence[int]) -> None:
         n = len(labels)
-        end = list(range(1, n + 1))
+        parent = [-1] * n
+        depth = [0] * n
+        child_index = [0] * n
+        end = [0] * n
         leaf_lo = [0] * n
         leaf_hi = [0] * n
-        position = {node: pos for pos, node in enumerate(leaf_nodes)}
-        for i in range(n - 1, -1, -1):
-            kids = children[i]
-            if kids:
-                end[i] = end[kids[-1]]
-                leaf_lo[i] = leaf_lo[kids[0]]
-                leaf_hi[i] = leaf_hi[kids[-1]]
-            else:
-                leaf_lo[i] = leaf_hi[i] = position[i]
+        kids_of: list[list[int] | None] = [None] * n
+        leaf_nodes: list[int] = []
+        open_nodes: list[int] = []     # the inner nodes whose subtree is not complete yet
+        left: list[int] = []           # how many children each of them still awaits
+        for i in range(n):
+            if open_nodes:
+                p = open_nodes[-1]
+                parent[i] = p
+                depth[i] = len(open_nodes)
+                kids = kids_of[p]
+                child_index[i] = len(kids)
+                kids.append(i)
+            elif i:
+                raise ValueError(f"node {i} comes after the root's subtree is complete")
+            c = counts[i]
+            if c:
+                kids_of[i] = []
+                open_nodes.append(i)
+                left.append(c)
+                leaf_lo[i] = len(leaf_nodes)
+                continue
+            leaf_lo[i] = leaf_hi[i] = len(leaf_nodes)
+            leaf_nodes.append(i)
+            end[i] = i + 1
+            # A leaf can complete its parent's subtree, and so on upwards.
+            while open_nodes:
+                left[-1] -= 1
+                if left[-1]:
+                    break
+                done = open_nodes.pop()
+                left.pop()
+                end[done] = i + 1
+                leaf_hi[done] = len(leaf_nodes) - 1
+        if open_nodes:
+            raise ValueError(f"node {open_nodes[-1]} awaits {left[-1]} more children")
         self.labels: tuple[str, ...] = tuple(labels)
         self.parent: tuple[int, ...] = tuple(parent)
-        self.children: tuple[tuple[int, ...], ...] = tuple(tuple(k) for k in children)
+        self.children: tuple[tuple[int, ...], ...] = tuple(
+            () if k is None else tuple(k) for k in kids_of)
         self.end: tuple[int, ...] = tuple(end)
         self.depth: tuple[int, ...] = tuple(depth)
         self.leaf_lo: tuple[int, ...] = tuple(leaf_lo)
@@ -86,11 +121,10 @@ class Tree:
         memo = self._memo
         if memo is None:
             memo = self._memo = {}
-        try:
-            return memo[key]
-        except KeyError:
+        value = memo.get(key, _UNBUILT)     # not try/except: on fresh trees misses are common
+        if value is _UNBUILT:
             value = memo[key] = build(self)
-            return value
+        return value
 
     # -- construction ---------------------------------------------------------
     @classmethod

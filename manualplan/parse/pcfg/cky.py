@@ -1,18 +1,22 @@
 """Exact Viterbi CKY over a binarized PCFG, compiled with numba.
 
-Why numba and this loop order: the annotated grammar has thousands of symbols and tens of
-thousands of binary rules, but in any one cell only a few hundred symbols have a finite
-score. Dense max-plus over the rule tensor (numpy) touches every rule for every split;
-here each split walks only the finite left-child symbols of the left cell and, through a
-rule index by left child, only the rules they start, then reads the right cell's score
-directly. Nothing with a finite score is skipped, so the result is the exact Viterbi parse
-(no beam). A compiled loop is needed because the work is irregular (sparse, data-dependent)
-which numpy cannot vectorize without doing the dense work.
+Why numba and this loop order: the annotated grammar has ~3,000 symbols and ~10,000 binary
+rules, but in a cell only a few hundred symbols have a finite score. Dense max-plus over
+the rule tensor (numpy) touches every rule at every split point; here each split walks only
+the finite left-child symbols of the left cell and, through a rule index by left child, only
+the rules they start, reading the right cell's score directly. Nothing with a finite score
+is skipped, so the result is the exact Viterbi parse (no beam). The work is sparse and
+data-dependent, which numpy cannot vectorize without doing the dense work, hence a compiled
+loop. Measured alternatives that lost: a split-major layout with a vectorized max over split
+points (1.7x slower: scattered rows), walking whichever side of a split starts fewer rules
+(10 % slower), an exact bound-based pruning (even with the true best score as the bound,
+half the items survive).
 
-Scores are log-probabilities, in the dtype of the lexical scores passed in. The chart keeps two layers per cell: `inside`
-(after binary rules or the lexicon) and `outside_unary` (after one unary-closure step);
-back-pointers are not stored but recomputed top-down for the few cells of the best tree,
-which keeps memory at two score arrays.
+Scores are log-probabilities in the dtype of the lexical scores passed in. The chart keeps
+two layers per cell: `inside` (after binary rules or the lexicon) and `outside` (after the
+cell's unary-closure step: "outside" the unary chain, not the outside score of
+inside-outside). Back-pointers are not stored but recomputed top-down for the few cells of
+the best tree, which keeps memory at two score arrays.
 """
 
 from __future__ import annotations

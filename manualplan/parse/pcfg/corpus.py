@@ -101,8 +101,8 @@ def instruction_trees(split: str) -> list[Nested]:
     path = treebank.TRAIN_PATH if split == "train" else treebank.TEST_PATH
     if not path.exists() or not path.read_text(encoding="utf-8").strip():
         return []
-    return [normalize_root(t.to_nested()) for t in treebank.load_train()] if split == "train" \
-        else [normalize_root(t.to_nested()) for t in treebank.load_test()]
+    trees = treebank.load_train() if split == "train" else treebank.load_test()
+    return [normalize_root(t.to_nested()) for t in trees]
 
 
 def normalize_root(tree: Nested) -> Nested:

@@ -74,14 +74,16 @@ class Evaluation:
     imperatives: int           # sentences whose gold first token is a verb
     imperative_vb: float       # ... of which the parser tagged the first token VB
     fallbacks: int
-    seconds: float
+    seconds: float             # wall clock, parsing and scoring
+    cpu_seconds: float = 0.0   # this process's CPU time (steadier on a shared machine)
 
     def report(self) -> str:
         return (f"{self.name}: {self.sentences} sentences, P {self.precision:.2f} "
                 f"R {self.recall:.2f} F1 {self.f1:.2f}, tags {self.tag_accuracy:.2f} %, "
                 f"exact {self.exact_match:.2f} %, imperative verb VB {self.imperative_vb:.2f} % "
                 f"of {self.imperatives}, fallbacks {self.fallbacks}, "
-                f"{self.sentences / max(self.seconds, 1e-9):.1f} sentences/s")
+                f"{self.sentences / max(self.seconds, 1e-9):.1f} sentences/s wall, "
+                f"{self.sentences / max(self.cpu_seconds, 1e-9):.1f} /s CPU")
 
 
 VERB_TAGS = frozenset({"VB", "VBD", "VBG", "VBN", "VBP", "VBZ"})
@@ -99,7 +101,7 @@ def evaluate(name: str, gold_trees: Sequence[Tree], parse: Callable[[list[str]],
     scores: list[SentenceScore] = []
     fallbacks = 0
     imperative_total = imperative_vb = 0
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     for gold in gold_trees:
         tree, fell_back = parse(gold.words())
         fallbacks += fell_back
@@ -109,6 +111,7 @@ def evaluate(name: str, gold_trees: Sequence[Tree], parse: Callable[[list[str]],
             imperative_total += 1
             imperative_vb += s.first_tag_test == "VB"
     seconds = time.perf_counter() - start
+    cpu_seconds = time.process_time() - cpu_start
     matched = sum(s.matched for s in scores)
     gold_n = sum(s.gold for s in scores)
     test_n = sum(s.test for s in scores)
@@ -122,4 +125,4 @@ def evaluate(name: str, gold_trees: Sequence[Tree], parse: Callable[[list[str]],
         100.0 * sum(s.exact for s in scores) / len(scores) if scores else 0.0,
         imperative_total,
         100.0 * imperative_vb / imperative_total if imperative_total else 0.0,
-        fallbacks, seconds)
+        fallbacks, seconds, cpu_seconds)

@@ -21,11 +21,24 @@ import numpy as np
 from manualplan.parse.pcfg.annotate import base_label
 from manualplan.parse.pcfg.signatures import signature
 
-WORD_SMOOTHING = 0.1     # alpha (0.1 beat 0.5 by 0.3 WSJ F1): signature mass added to a seen word's tag counts
+WORD_SMOOTHING = 0.25    # alpha: signature mass added to a seen word's tag counts
+                         # (WSJ <= 25 F1: 0.05 84.85, 0.1 84.76, 0.2 85.00, 0.25 85.16,
+                         # 0.3 85.13, 0.5 84.74; instruction F1 95.25-95.43 throughout)
 SIGNATURE_SMOOTHING = 1.0  # beta: rare-word tag distribution added to a signature's counts
 RARE_COUNT = 1
 TAG_SHRINKAGE = 1.0      # weight of a split tag's own P(w | t) against its base tag's
-INITIAL_LOWER_MIX = 0.5  # share of a capitalized first word's signature mass from its lowercase shape
+                         # (1.0 = no shrinkage: 0.7 lost 0.6 WSJ F1, 0.4 lost 0.9)
+INITIAL_LOWER_MIX = 0.5  # a capitalized first word's signature mass from its lowercase shape
+
+
+# Closed-class words the training trees happen to lack, read as a seen word of the same use.
+# A preposition cannot be learnt from its shape ("beneath" would be a noun by its signature).
+# Used only for a word not seen in training itself.
+STAND_INS = {
+    "beneath": "below", "underneath": "under", "atop": "on", "amongst": "among",
+    "towards": "toward", "alongside": "behind", "beside": "behind", "unto": "to",
+    "whilst": "while",
+}
 
 
 @dataclass(frozen=True)
@@ -43,6 +56,8 @@ class Lexicon:
         tag_id = {t: i for i, t in enumerate(tags)}
         word_tag: Counter = Counter()
         sig_tag: Counter = Counter()
+        # Weighted: a word of the instruction treebank counts as seen `weight` times, so it
+        # stays out of the rare-word classes (counting occurrences instead lost 0.3 WSJ F1).
         word_total: Counter = Counter()
         sentences = list(tagged_sentences)
         weight_list = list(weights) if weights is not None else [1.0] * len(sentences)
@@ -69,6 +84,8 @@ class Lexicon:
     # -- scoring --------------------------------------------------------------
     def counts_of(self, word: str, position: int) -> np.ndarray | None:
         counts = self.words.get(word)
+        if counts is None and word.lower() not in self.words and word.lower() in STAND_INS:
+            counts = self.words.get(STAND_INS[word.lower()])
         if position == 0 and word[:1].isupper():
             lower = self.words.get(word.lower()) if word.lower() != word else None
             if lower is not None:
@@ -88,7 +105,8 @@ class Lexicon:
         if position == 0 and word[:1].isupper() and not word.isupper():
             # A capital that only marks the sentence start: the word may be a name or any
             # lowercase word ("Depress" the button), so both shape classes share the mass.
-            p_sig = (1 - INITIAL_LOWER_MIX) * p_sig + INITIAL_LOWER_MIX * self.tag_given_signature(word.lower(), 1)
+            lower = self.tag_given_signature(word.lower(), 1)
+            p_sig = (1 - INITIAL_LOWER_MIX) * p_sig + INITIAL_LOWER_MIX * lower
         counts = self.counts_of(word, position)
         if counts is None:
             return p_sig
@@ -104,14 +122,19 @@ class Lexicon:
         p_base = np.bincount(of, weights=p_tag, minlength=len(bases))
         return of, len(bases), p_tag, p_base
 
-    def log_emission(self, word: str, position: int) -> np.ndarray:
+    def log_emission(self, word: str, position: int, min_ratio: float = 0.0) -> np.ndarray:
         """log P(w | t) - log P(w), -inf for impossible tags.
 
         P(w | t) of a split tag (VB^VP) is shrunk toward that of its base tag (VB): the
-        splits cut each tag's counts into many small ones.
+        splits cut each tag's counts into many small ones. With `min_ratio` > 0, tags whose
+        base tag's P(base | w) is below `min_ratio` times that of the word's likeliest base
+        tag count as impossible (on split tags it would cut a word's rare contexts).
         """
         of, n_bases, p_tag, p_base = self._base
         p = self.tag_given_word(word, position)
+        if min_ratio > 0:
+            p_word_base = np.bincount(of, weights=p, minlength=n_bases)
+            p = np.where(p_word_base[of] >= min_ratio * p_word_base.max(), p, 0.0)
         with np.errstate(divide="ignore", invalid="ignore"):
             ratio = np.where(p_tag > 0, p / p_tag, 0.0)
             base_ratio = np.bincount(of, weights=p, minlength=n_bases) / p_base

@@ -1,7 +1,8 @@
 """`PcfgParser`: tokens in, a `(ROOT ...)` Penn-Treebank tree out.
 
-Order of attempts: the annotated grammar (exact Viterbi CKY); if it finds no parse, the
-plain grammar; if that fails too, or the sentence is longer than MAX_CKY_TOKENS, a flat
+Order of attempts: the annotated grammar (exact Viterbi CKY over each word's plausible tags,
+see TAG_PRUNING, then over all tags if that finds nothing); if it finds no parse, the plain
+grammar; if that fails too, or the sentence is longer than MAX_CKY_TOKENS, a flat
 `(ROOT (FRAG (TAG w) ...))` tagged by the HMM tagger. Every fallback says so in `warnings`.
 """
 
@@ -10,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -17,11 +19,13 @@ from manualplan.errors import ManualplanError
 from manualplan.parse.backend import ParseOutcome
 from manualplan.parse.pcfg.annotate import deannotate
 from manualplan.parse.pcfg.binarize import unbinarize
-from manualplan.parse.pcfg.cky import CompiledGrammar, viterbi
 from manualplan.parse.pcfg.grammar import Grammar
 from manualplan.parse.pcfg.lexicon import Lexicon
 from manualplan.parse.pcfg.model import DEFAULT_MODEL_PATH, ParserModel, file_digest
 from manualplan.trees import Nested, Tree
+
+if TYPE_CHECKING:
+    from manualplan.parse.pcfg.cky import CompiledGrammar
 
 # CKY is cubic: at 70 tokens one parse already takes seconds; longer input is not a
 # sentence a manual means, so it gets the flat tagged tree at once.
@@ -29,29 +33,41 @@ MAX_CKY_TOKENS = 70
 # float32 scores: same trees as float64 except where two parses' log-probabilities agree to
 # ~1e-6 (then either is a best parse at that precision), ~15 % faster.
 CHART_DTYPE = np.float32
+# Tags a word almost never has (P(base tag | w) below this fraction of its likeliest base
+# tag's) are left out of the chart: fewer live symbols in every cell above. The only
+# approximation in the search; if the pruned chart has no parse, the full one is tried.
+# WSJ <= 25 F1 / sentences/s CPU: 0 85.23 / 40, 1e-5 85.23 / 50, 3e-5 85.18 / 56,
+# 1e-4 85.11 / 63, 1e-3 84.33 / 95; instruction F1 95.25 down to 3e-5, 95.19 at 1e-4.
+TAG_PRUNING = 3e-5
 
 
 @dataclass(frozen=True)
 class _Stage:
     grammar: Grammar
-    compiled: CompiledGrammar
+    compiled: "CompiledGrammar"
     lexicon: Lexicon
     tag_symbols: np.ndarray   # symbol id of each lexicon tag
 
     @classmethod
     def of(cls, grammar: Grammar, lexicon: Lexicon) -> "_Stage":
+        # cky imports numba (~0.4 s): only a parser that is really loaded pays for it.
+        from manualplan.parse.pcfg.cky import CompiledGrammar
         ids = grammar.symbol_id()
         return cls(grammar, CompiledGrammar.of(grammar, CHART_DTYPE), lexicon,
                    np.array([ids[t] for t in lexicon.tags], dtype=np.int64))
 
-    def lexical_scores(self, tokens: Sequence[str], dtype=np.float64) -> np.ndarray:
+    def lexical_scores(self, tokens: Sequence[str], dtype=np.float64,
+                       min_ratio: float = 0.0) -> np.ndarray:
         lex = np.full((len(tokens), len(self.grammar.symbols)), -np.inf, dtype=dtype)
         for i, word in enumerate(tokens):
-            lex[i, self.tag_symbols] = self.lexicon.log_emission(word, i)
+            lex[i, self.tag_symbols] = self.lexicon.log_emission(word, i, min_ratio)
         return lex
 
     def parse(self, tokens: Sequence[str]) -> Nested | None:
-        score, best = viterbi(self.compiled, self.lexical_scores(tokens, CHART_DTYPE))
+        from manualplan.parse.pcfg.cky import viterbi
+        score, best = viterbi(self.compiled, self.lexical_scores(tokens, CHART_DTYPE, TAG_PRUNING))
+        if best is None and TAG_PRUNING > 0:
+            score, best = viterbi(self.compiled, self.lexical_scores(tokens, CHART_DTYPE))
         if best is None:
             return None
         symbols = self.grammar.symbols
@@ -78,7 +94,13 @@ class PcfgParser:
     def load(cls, path: str | Path) -> "PcfgParser":
         path = Path(path)
         model = ParserModel.load(path)
-        return cls(model, f"{path.stem}@{file_digest(path)[:12]}")
+        return cls(model, _model_id(path))
+
+    @staticmethod
+    def default_model_id() -> str:
+        """The shipped model's identity (`p.model` of `load_default()`) without loading it:
+        a parse cache can be checked before the grammar and numba are loaded."""
+        return _model_id(DEFAULT_MODEL_PATH)
 
     @classmethod
     def load_default(cls, model_path: str | Path | None = None) -> "PcfgParser":
@@ -120,6 +142,13 @@ class PcfgParser:
 
 
 _default: PcfgParser | None = None
+
+
+def _model_id(path: Path) -> str:
+    if not path.is_file():
+        raise ManualplanError(f"{path}: parser model not found; rebuild it with "
+                              "`manualplan train-parser`")
+    return f"{path.stem}@{file_digest(path)[:12]}"
 
 
 def _rooted(tree: Nested) -> Tree:

@@ -3,8 +3,6 @@ insert is a place whose region is a receptacle, remove a pick checked against it
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from manualplan.sim.ik import PoseTarget
@@ -21,18 +19,6 @@ SLIP = 0.02               # m the object may shift in the gripper while lifted
 UPRIGHT_DEG = 15.0
 SET_DOWN = -0.003              # m below the target height the tool goes before letting go
 CORRECTION_TOLERANCE = 0.003   # m of horizontal miss left uncorrected before lowering
-
-
-@dataclass(frozen=True)
-class Box:
-    """An axis-aligned region in the world: centre and half extents (m)."""
-
-    center: tuple[float, float, float]
-    half: tuple[float, float, float]
-
-    def contains(self, point) -> bool:
-        d = np.abs(np.asarray(point, float) - np.asarray(self.center))
-        return bool(np.all(d <= np.asarray(self.half) + 1e-9))
 
 
 def horizontal_approach(station, point) -> np.ndarray:

@@ -1,0 +1,47 @@
+"""`-` reads trees from standard input, with the same checks as a file, in every tree command."""
+
+import io
+import sys
+
+import pytest
+
+from manualplan.cli.main import main
+
+
+@pytest.fixture
+def stdin(monkeypatch):
+    def feed(data: bytes):
+        monkeypatch.setattr(sys, "stdin", io.TextIOWrapper(io.BytesIO(data), encoding="utf-8"))
+    return feed
+
+
+@pytest.fixture
+def script(tmp_path):
+    path = tmp_path / "relabel.ts"
+    path.write_text("B=b\n\nrelabel b X\n", encoding="utf-8")
+    return str(path)
+
+
+COMMANDS = {
+    "match": lambda script: ["match", "B", "-"],
+    "surgery": lambda script: ["surgery", script, "-"],
+    "trace": lambda script: ["rules", "trace", "rules", "-"],
+}
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_trees_from_stdin(command, stdin, script, capsys):
+    stdin(b"(A (B 1)) (A (C 2))")
+    assert main(COMMANDS[command](script)) == 0
+    out = capsys.readouterr().out
+    assert out.strip()
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+@pytest.mark.parametrize("data, message", [(b"", "no trees"), (b"\xff(A)", "not valid UTF-8"),
+                                           (b"(A (B 1)", "unbalanced '('")])
+def test_bad_stdin_is_a_clear_error(command, stdin, script, capsys, data, message):
+    stdin(data)
+    assert main(COMMANDS[command](script)) == 2
+    err = capsys.readouterr().err
+    assert message in err and "<stdin>" in err and "Traceback" not in err
