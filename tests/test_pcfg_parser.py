@@ -221,9 +221,11 @@ def test_pruned_chart_without_parse_retries_full_chart(parser, monkeypatch):
     assert len(finite_counts) == 2 and finite_counts[1] > finite_counts[0]
 
 
-def test_unseen_prepositions_read_as_prepositions(parser):
+def test_unseen_prepositions_and_key_symbols(parser):
     from manualplan.parse.pcfg.lexicon import STAND_INS
     lexicon = parser._plain.lexicon
     assert all(lexicon.known(target) for target in STAND_INS.values())
     tree = parser.parse("Place the pot beneath the spout .".split()).tree
     assert "(PP (IN beneath) (NP (DT the) (NN spout)))" in tree.to_ptb()
+    tree = parser.parse("Press > or < .".split()).tree
+    assert "(VB Press) (NP (NN >) (CC or) (NN <))" in tree.to_ptb()

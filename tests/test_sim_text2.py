@@ -65,8 +65,8 @@ def test_text2_skips_what_a_pr2_cannot_do_with_reasons(text2_report):
 
 
 KCUP_SLIPS = ("known bug: Text 2 does not yet run to its end on the current coffee maker "
-              "(last seen: step 8.1, closing the tank cover, found no reachable push stance "
-              "after the earlier steps; before that the K-Cup slipped from its 45-degree pinch)")
+              "(last seen: step 8.1, after the earlier steps the push on the open tank cover "
+              "moves it only 1.10 -> 1.07 rad; closing it from a fresh world passes)")
 
 
 @pytest.mark.xfail(reason=KCUP_SLIPS, strict=False)

@@ -32,12 +32,14 @@ INITIAL_LOWER_MIX = 0.5  # a capitalized first word's signature mass from its lo
 
 
 # Closed-class words the training trees happen to lack, read as a seen word of the same use.
-# A preposition cannot be learnt from its shape ("beneath" would be a noun by its signature).
-# Used only for a word not seen in training itself.
+# A preposition cannot be learnt from its shape ("beneath" would be a noun by its signature),
+# and lone symbols have almost no rare-word evidence: in a manual they name keys ("press <"),
+# as "+" does in the instruction treebank. Used only for a word not seen in training itself.
 STAND_INS = {
     "beneath": "below", "underneath": "under", "atop": "on", "amongst": "among",
     "towards": "toward", "alongside": "behind", "beside": "behind", "unto": "to",
     "whilst": "while",
+    "<": "+", ">": "+", "=": "+", "*": "+",
 }
 
 

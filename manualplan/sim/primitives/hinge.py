@@ -39,6 +39,10 @@ def joint_goal(joint, raising: bool, threshold: float) -> float:
     return float(np.clip(goal, lower + 1e-3, upper - 1e-3))
 
 
+def use_handle_for(handle, push, raising: bool) -> bool:
+    return handle is not None and (raising or push is None)
+
+
 def frame_pose_at(ctx: MotionContext, frame, joint, value: float):
     """World pose of `frame` with `joint` at `value` and everything else as it is now."""
     plant, context = ctx.station.plant, ctx.ik.plant_context
@@ -61,7 +65,7 @@ def _articulate(ctx, joint, raising, threshold, handle, push) -> Effect:
     goal = joint_goal(joint, raising, threshold)
     steps = max(2, int(np.ceil(abs(goal - start) / WAYPOINT_STEP)))
     values = np.linspace(start, goal, steps + 1)
-    use_handle = handle is not None and (raising or push is None)
+    use_handle = use_handle_for(handle, push, raising)
     if not use_handle and push is None:
         return Effect(False, {"start": rounded(start)}, "no handle or push point to move it by")
     frame, vector = handle if use_handle else push
