@@ -36,6 +36,7 @@ def test_json_validates_against_schema_and_names_rules(capsys):
     plan = json.loads(out)
     jsonschema.validate(plan, SCHEMA)
     assert [s["action"] for s in plan["steps"]] == ["press", "pick up", "place", "press"]
+    assert [s["id"] for s in plan["steps"]] == ["1.1", "2.1-pick", "2.1", "2.2"]
     assert all(":" in s["rule"] for s in plan["steps"])
     assert plan["sentences"][1]["pruned"] and "fill" not in plan["sentences"][1]["pruned"]
     assert "fill" in plan["sentences"][1]["tree"]

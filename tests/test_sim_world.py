@@ -389,6 +389,9 @@ def test_text2_objects_resolve_and_the_rest_are_reported_unknown():
     w = world("coffee_maker")
     for name in TEXT2_ACTABLE:
         w.resolve(obj(name))
-    for name in ("outlet", "protective sheet", "water"):
+    for name in ("outlet", "water"):
         with pytest.raises(UnknownObjectError):
             w.resolve(obj(name))
+    # The text's protective sheet is named in the manifest but left out of the model.
+    sheet = w.resolve(obj("protective sheet"))
+    assert sheet.kind == "not_modelled" and sheet.note

@@ -52,6 +52,12 @@ manualplan:
     kind: fixed
     model: coffee_maker
     body: body
+  - name: protective sheet
+    aliases: [protective film, sheet, film, packaging]
+    kind: not_modelled
+    model: coffee_maker
+    body: body
+    note: the brewer comes unwrapped; there is no sheet to take off
   - name: front facing
     aliases: [facing, brewer handle, front handle]
     kind: lift_part

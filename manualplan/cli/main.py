@@ -2,7 +2,7 @@
 
 Each subcommand lives in its own module here, exposing `add_parser(subparsers)`
 and `run(args) -> int`. Modules import their stage lazily inside `run`, so
-`manualplan match` never pays for importing Drake.
+`manualplan match` never pays for importing Drake or numba.
 """
 
 from __future__ import annotations
@@ -14,18 +14,9 @@ import warnings
 
 from manualplan.errors import ManualplanError, ManualplanWarning, SourceError
 
-# Subcommand name -> module under manualplan.cli.
-COMMANDS = {
-    "match": "match",
-    "surgery": "surgery",
-    "rules": "rules",
-    "parse": "parse",
-    "compile": "compile",
-    "simulate": "simulate",
-    "train-parser": "train_parser",
-    "eval-parser": "eval_parser",
-    "eval-compile": "eval_compile",
-}
+# The modules under manualplan.cli, one per subcommand, in the order `--help` lists them.
+COMMAND_MODULES = ("match", "surgery", "rules", "parse", "compile", "simulate",
+                   "train_parser", "eval_parser", "eval_compile")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -36,14 +27,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"manualplan {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
-    for name, module in COMMANDS.items():
-        try:
-            mod = importlib.import_module(f"manualplan.cli.{module}")
-        except ModuleNotFoundError as e:
-            if e.name != f"manualplan.cli.{module}":
-                raise
-            continue  # that command is not built yet
-        mod.add_parser(sub)
+    for module in COMMAND_MODULES:
+        importlib.import_module(f"manualplan.cli.{module}").add_parser(sub)
     return parser
 
 

@@ -72,11 +72,9 @@ def compile_plan(sentences: Sequence[SentenceInput], lexicon: VerbLexicon, *, so
         for w in sent.warnings:
             diagnostics.append(Diagnostic("warning", w, sent.index, sent.span))
         actions, locations, modifiers = _split_records(sent.records)
-        mentions = [(r.fields["mention"].last_leaf, object_ref(r.fields["mention"].words,
-                                                                r.fields["mention"].tags))
-                    for r in sent.records if _type(r) == "mention"]
+        mentions = _mentions(sent.records)
         produced = 0
-        for number, rec in enumerate(actions, start=1):
+        for rec in actions:
             verb = _field(rec, "verb")
             if verb is not None and verb.words and not any(c.isalpha() for c in verb.words[0]):
                 # A symbol the parser tagged VB ("Press < and > keys"): never an action.
@@ -88,24 +86,21 @@ def compile_plan(sentences: Sequence[SentenceInput], lexicon: VerbLexicon, *, so
             if draft is None:
                 continue
             draft = _apply_modifiers(draft, rec, modifiers)
-            obj = draft.object
-            if obj is not None and obj.head in PRONOUNS:
-                pronoun_at = rec.fields["object"].first_leaf
-                earlier = [m for end, m in mentions if m is not None and end < pronoun_at]
-                if earlier:
-                    draft = _replace(draft, object=earlier[-1])
-                elif last_object is None:
+            if draft.object is not None and draft.object.head in PRONOUNS:
+                antecedent = _antecedent(rec.fields["object"].first_leaf, mentions, last_object)
+                if antecedent is None:
                     diagnostics.append(Diagnostic(
-                        "error", f"'{obj.text}' refers to an object never introduced before",
-                        sent.index, draft.span))
+                        "error", f"'{draft.object.text}' refers to an object never introduced "
+                        "before", sent.index, draft.span))
                 else:
-                    draft = _replace(draft, object=last_object)
+                    draft = _replace(draft, object=antecedent)
             if draft.negated:
                 constraints.append(Constraint(sent.index, "forbid", draft.action, draft.object,
                                               draft.rule))
                 produced += 1
                 continue
-            step = draft.to_step(f"{sent.index}.{len([s for s in steps if s.sentence == sent.index]) + 1}")
+            number = sum(1 for s in steps if s.sentence == sent.index and not s.implied) + 1
+            step = draft.to_step(f"{sent.index}.{number}")
             if step.kind in NEEDS_HELD and step.object is not None and not held.has(step.object):
                 steps.append(Step(id=f"{step.id}-pick", sentence=sent.index, action="pick up",
                                   kind=ActionKind.PICK, verb="", object=step.object,
@@ -121,7 +116,7 @@ def compile_plan(sentences: Sequence[SentenceInput], lexicon: VerbLexicon, *, so
                     "warning", f"{step.action} '{step.object.text if step.object else ''}' has no "
                     "destination (expected a location such as 'on the tray')",
                     sent.index, step.span))
-        if not produced and not any(_type(r) in {"effect"} for r in sent.records):
+        if not produced:
             diagnostics.append(Diagnostic("warning", "no step found in this sentence",
                                           sent.index, sent.span))
     if not steps:
@@ -225,6 +220,25 @@ def _apply_modifiers(draft: _Draft, rec, modifiers) -> _Draft:
         elif kind == "until" and phrase is not None:
             changes["until"] = detokenize(phrase.words)
     return _replace(draft, **changes) if changes else draft
+
+
+def _mentions(records) -> list[tuple[int, ObjectRef]]:
+    """(last word position, object) of each NP the text introduces outside a step."""
+    out = []
+    for r in records:
+        if _type(r) == "mention":
+            span = r.fields["mention"]
+            obj = object_ref(span.words, span.tags)
+            if obj is not None:
+                out.append((span.last_leaf, obj))
+    return out
+
+
+def _antecedent(pronoun_at: int, mentions, last_object: ObjectRef | None) -> ObjectRef | None:
+    """What a pronoun refers to: the latest mention before it in its sentence, else the last
+    object a step named."""
+    earlier = [obj for end, obj in mentions if end < pronoun_at]
+    return earlier[-1] if earlier else last_object
 
 
 def _count(words: Sequence[str]) -> int | None:

@@ -151,6 +151,9 @@ class Executor:
             if not self.skip_unknown:
                 raise
             raise StepSkipped(str(e)) from None
+        if element.kind == "not_modelled":
+            note = f": {element.note}" if element.note else ""
+            raise StepSkipped(f"the {element.name} is not modelled in this world{note}")
         handler = {
             ActionKind.PICK: self.do_pick, ActionKind.REMOVE: self.do_remove,
             ActionKind.PLACE: self.do_place, ActionKind.INSERT: self.do_place,

@@ -117,11 +117,13 @@ class IkSolver:
         result = first = None
         torso_now = seed_q[self.torso_start]
         torso_home = self.station.home_actuated_positions()[self.station.actuated_index(TORSO_JOINT)]
+        # The torso goes back home first: the worlds are laid out for it, and a torso left
+        # raised by an earlier step reaches low parts (the tank cover) over the appliance.
         # Measured from the deepest pose (the hardest to reach) first, then from the first.
         anchors = dict.fromkeys((tuple(targets[-1].position), tuple(targets[0].position)))
         headings = (heading,) if np.isscalar(heading) else tuple(heading)
         stances = [(torso, yaw, anchor, offset)
-                   for torso in dict.fromkeys((torso_now, torso_home, TORSO_HIGH))
+                   for torso in dict.fromkeys((torso_home, torso_now, TORSO_HIGH))
                    for yaw in headings for anchor in anchors for offset in BASE_OFFSETS]
         for torso, heading, anchor, (forward, side) in stances:
             c, s = np.cos(heading), np.sin(heading)

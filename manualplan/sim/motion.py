@@ -182,8 +182,13 @@ def joint_trajectory(start_time: float, start: np.ndarray, postures: list[np.nda
 def run_keyframes(ctx: MotionContext, keyframes: list[Keyframe],
                   monitor: Callable[[Station], None] | None = None) -> float:
     """Solve and play `keyframes`; returns the duration of the motion (s)."""
+    return play_knots(ctx, solve_keyframes(ctx, keyframes), monitor)
+
+
+def play_knots(ctx: MotionContext, knots: list[Knot],
+               monitor: Callable[[Station], None] | None = None) -> float:
+    """Play solved knots on the station; returns the duration of the motion (s)."""
     station = ctx.station
-    knots = solve_keyframes(ctx, keyframes)
     total = 0.0
     # A stance move (base, torso) is played on its own and waited out: the heavy joints lag,
     # and a grasp that starts before they arrive closes on air.

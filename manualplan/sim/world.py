@@ -42,7 +42,7 @@ PACKAGE_NAME = "manualplan"
 Vec3 = tuple[float, float, float]
 
 KINDS = ("button", "graspable", "hinge", "lift_part", "knob", "receptacle", "region",
-         "support", "fixed")
+         "support", "fixed", "not_modelled")
 
 # Relations a location may use, each mapped to the one a manifest's `places` is keyed by.
 RELATIONS = {
@@ -180,6 +180,7 @@ class Element:
     knob: Knob | None = None
     region: Region | None = None
     places: tuple[tuple[str, Region], ...] = ()   # (relation, region), relation normalized
+    note: str = ""   # why a not_modelled element has no model here (shown when skipped)
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -543,7 +544,7 @@ def _region(src, name: str, node, models) -> Region:
 
 
 ELEMENT_KEYS = ("name", "aliases", "kind", "model", "body", "grasps", "press", "hinge", "lift",
-                "knob", "region", "places")
+                "knob", "region", "places", "note")
 REQUIRED_BY_KIND = {"button": "press", "graspable": "grasps", "hinge": "hinge",
                     "lift_part": "lift", "knob": "knob", "receptacle": "region",
                     "region": "region", "support": "region"}
@@ -593,7 +594,8 @@ def _element(src: _Source, node, models, regions: dict[str, Region]) -> Element:
         hinge=_hinge(src, m["hinge"], model, models) if "hinge" in m else None,
         lift=_lift(src, m["lift"], model, models) if "lift" in m else None,
         knob=_knob(src, m["knob"], model, models) if "knob" in m else None,
-        region=region, places=tuple(places.items()))
+        region=region, places=tuple(places.items()),
+        note=src.string(m["note"], "element note") if "note" in m else "")
 
 
 @dataclass(frozen=True)

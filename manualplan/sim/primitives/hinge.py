@@ -9,7 +9,8 @@ from dataclasses import replace
 import numpy as np
 
 from manualplan.sim.ik import PoseTarget
-from manualplan.sim.motion import Keyframe, MotionContext, run_keyframes
+from manualplan.sim.motion import (Keyframe, MotionContext, play_knots, run_keyframes,
+                                   solve_keyframes)
 from manualplan.sim.primitives import Effect, attempt, rounded
 from manualplan.sim.primitives.press import fingertip_target
 from manualplan.sim.scene import GRIPPER_CLOSED, GRIPPER_OPEN
@@ -22,6 +23,7 @@ SPEED = 0.5              # rad/s along the path
 PUSH_TILT = 1.2          # rad the gripper may point away from the push direction
 LET_GO_PUSH = 0.015      # m further along the path while the fingers open
 HELD_TILT = 0.4          # rad the gripper may turn on a held handle as the part swings
+REPLAN = 0.02            # rad (or m) the part may move during the stance move before replanning
 
 
 def articulate(ctx: MotionContext, joint, *, raising: bool, threshold: float,
@@ -62,12 +64,45 @@ def _articulate(ctx, joint, raising, threshold, handle, push) -> Effect:
                              "threshold": threshold},
                       f"already {'up/open' if raising else 'down/closed'} "
                       f"({start:.2f} vs threshold {threshold:.2f})")
-    goal = joint_goal(joint, raising, threshold)
-    steps = max(2, int(np.ceil(abs(goal - start) / WAYPOINT_STEP)))
-    values = np.linspace(start, goal, steps + 1)
     use_handle = use_handle_for(handle, push, raising)
     if not use_handle and push is None:
         return Effect(False, {"start": rounded(start)}, "no handle or push point to move it by")
+    extreme = [start]
+
+    def watch(s):
+        a = read()
+        extreme[0] = max(extreme[0], a) if raising else min(extreme[0], a)
+
+    stance, frames = articulation_frames(ctx, joint, raising, threshold, handle, push,
+                                         use_handle, start)
+    knots = solve_keyframes(ctx, [stance, *frames])   # all reachable before anything moves
+    play_knots(ctx, knots[:1], monitor=watch)          # the stance move: one knot
+    if abs(read() - start) < REPLAN:
+        play_knots(ctx, knots[1:], monitor=watch)
+    else:
+        # The stance move brushed the part (an arm coming out from under a raised facing):
+        # plan the contact and the path again from where the part is now.
+        _, frames = articulation_frames(ctx, joint, raising, threshold, handle, push,
+                                        use_handle, read())
+        run_keyframes(ctx, frames, monitor=watch)
+    station.settle(0.3, monitor=watch)
+    final = read()
+    measured = {"start": rounded(start), "final": rounded(final),
+                "extreme": rounded(extreme[0]), "threshold": threshold,
+                "by": "handle" if use_handle else "push"}
+    if done(final):
+        return Effect(True, measured, f"{joint.name()} moved {start:.2f} → {final:.2f} "
+                                      f"(threshold {threshold:.2f})")
+    return Effect(False, measured, f"{joint.name()} ended at {final:.2f}, not past "
+                                   f"{threshold:.2f} (reached {extreme[0]:.2f} on the way)")
+
+
+def articulation_frames(ctx, joint, raising, threshold, handle, push, use_handle, start):
+    """(the stance keyframe before the handle or push point, the keyframes after it) for
+    moving `joint` from `start` past `threshold`."""
+    goal = joint_goal(joint, raising, threshold)
+    steps = max(2, int(np.ceil(abs(goal - start) / WAYPOINT_STEP)))
+    values = np.linspace(start, goal, steps + 1)
     frame, vector = handle if use_handle else push
     poses = [frame_pose_at(ctx, frame, joint, v) for v in values]
     segment = abs(values[1] - values[0]) / SPEED
@@ -81,11 +116,10 @@ def _articulate(ctx, joint, raising, threshold, handle, push) -> Effect:
             return PoseTarget(tuple(X.translation() - back * approach), approach=tuple(approach),
                               fingers_perpendicular_to=tuple(R[:, 2]),
                               approach_tolerance=tolerance)
-        frames = [Keyframe("before the handle", at(poses[0], STANDOFF), GRIPPER_OPEN,
-                           move_base=True,
-                           base_for=tuple(at(X, tolerance=HELD_TILT) for X in poses),
-                           touching=touching),
-                  Keyframe("grasp the handle", at(poses[0]), touching=touching),
+        stance = Keyframe("before the handle", at(poses[0], STANDOFF), GRIPPER_OPEN,
+                          move_base=True, base_for=tuple(at(X, tolerance=HELD_TILT) for X in poses),
+                          touching=touching)
+        frames = [Keyframe("grasp the handle", at(poses[0]), GRIPPER_OPEN, touching=touching),
                   Keyframe("close on the handle", gripper=GRIPPER_CLOSED, duration=0.6)]
         frames += [Keyframe(f"move to {v:.2f}", at(X, tolerance=HELD_TILT), duration=segment,
                             touching=touching)
@@ -109,29 +143,12 @@ def _articulate(ctx, joint, raising, threshold, handle, push) -> Effect:
             # it (a cover open towards the back is pushed from above, not from behind).
             direction = X.rotation().matrix() @ (vector / np.linalg.norm(vector))
             return fingertip_target(X.translation(), direction, depth, tilt=PUSH_TILT)
-        frames = [Keyframe("before the push point", at(poses[0], -STANDOFF), GRIPPER_CLOSED,
-                           move_base=True, base_for=tuple(at(X) for X in poses),
-                           touching=touching),
-                  Keyframe("touch", at(poses[0], 0.0), touching=touching)]
+        stance = Keyframe("before the push point", at(poses[0], -STANDOFF), GRIPPER_CLOSED,
+                          move_base=True, base_for=tuple(at(X) for X in poses),
+                          touching=touching)
+        frames = [Keyframe("touch", at(poses[0], 0.0), touching=touching)]
         frames += [Keyframe(f"push to {v:.2f}", at(X), duration=segment, touching=touching)
                    for v, X in zip(values[1:], poses[1:])]
         back_off = replace(at(poses[-1], -STANDOFF), position_tolerance=0.025)
         frames += [Keyframe("back off", back_off, touching=touching)]
-
-    extreme = [start]
-
-    def watch(s):
-        a = read()
-        extreme[0] = max(extreme[0], a) if raising else min(extreme[0], a)
-
-    run_keyframes(ctx, frames, monitor=watch)
-    station.settle(0.3, monitor=watch)
-    final = read()
-    measured = {"start": rounded(start), "final": rounded(final),
-                "extreme": rounded(extreme[0]), "threshold": threshold,
-                "by": "handle" if use_handle else "push"}
-    if done(final):
-        return Effect(True, measured, f"{joint.name()} moved {start:.2f} → {final:.2f} "
-                                      f"(threshold {threshold:.2f})")
-    return Effect(False, measured, f"{joint.name()} ended at {final:.2f}, not past "
-                                   f"{threshold:.2f} (reached {extreme[0]:.2f} on the way)")
+    return stance, frames
