@@ -45,3 +45,9 @@ def test_bad_stdin_is_a_clear_error(command, stdin, script, capsys, data, messag
     assert main(COMMANDS[command](script)) == 2
     err = capsys.readouterr().err
     assert message in err and "<stdin>" in err and "Traceback" not in err
+
+
+def test_empty_brackets_inside_a_tree_are_an_error(stdin, capsys):
+    stdin(b"(A () (B 1))")
+    assert main(["match", "B", "-"]) == 2
+    assert "<stdin>:1:4: error: empty brackets '()'" in capsys.readouterr().err

@@ -6,7 +6,7 @@ import pytest
 
 from manualplan.plan.compiler import SentenceInput, compile_plan
 from manualplan.plan.lexicon import load_lexicon
-from manualplan.plan.model import ActionKind
+from manualplan.plan.model import ActionKind, Condition
 from manualplan.plan.pipeline import DEFAULT_RULES
 from manualplan.rules import load_rules
 from manualplan.trees import Tree
@@ -64,7 +64,7 @@ def test_repetition_and_stop_condition(rules, lexicon):
                          "(ROOT (S (VP (VB Close) (NP (DT the) (NN lid)) (SBAR (IN until) (S (NP (PRP it)) (VP (VBZ clicks))))) (. .)))")
     press, close = plan.steps
     assert press.times == 3
-    assert close.until == "until it clicks" and close.object.head == "lid"
+    assert close.until == Condition("until", "until it clicks") and close.object.head == "lid"
 
 
 def test_condition_applies_to_the_main_clause_and_resolves_pronoun(rules, lexicon):
@@ -72,7 +72,7 @@ def test_condition_applies_to_the_main_clause_and_resolves_pronoun(rules, lexico
                          "(ROOT (S (SBAR (IN If) (S (NP (DT the) (NN tank)) (VP (VBZ is) (ADJP (JJ empty))))) "
                          "(, ,) (VP (VB refill) (NP (PRP it))) (. .)))")
     (step,) = plan.steps
-    assert step.condition == "If the tank is empty"
+    assert step.condition == Condition("if", "If the tank is empty")
     assert step.object.head == "tank"
 
 

@@ -7,7 +7,7 @@ import jsonschema
 import pytest
 
 from manualplan.errors import ManualplanError
-from manualplan.plan.model import (ActionKind, Constraint, Diagnostic, Location, ObjectRef, Plan,
+from manualplan.plan.model import (ActionKind, Condition, Constraint, Diagnostic, Location, ObjectRef, Plan,
                                    SentenceInfo, Step)
 
 SCHEMA = json.loads((Path(__file__).resolve().parents[1] / "manualplan/plan/plan.schema.json").read_text())
@@ -23,6 +23,8 @@ def sample_plan() -> Plan:
             Step("1.1-pick", 1, "pick up", ActionKind.PICK, object=cup, implied=True,
                  rule="compiler:implied-pick"),
             Step("1.1", 1, "place", ActionKind.PLACE, verb="Place", object=cup,
+                 condition=Condition("when", "When the light is green"),
+                 until=Condition("until", "until it clicks"),
                  location=Location("beneath", ObjectRef("spout", (), "the spout")),
                  rule="extract.rules:verb_object", span=(0, 29)),
         ),

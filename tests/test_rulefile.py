@@ -403,3 +403,16 @@ def test_a_file_both_in_the_directory_and_included_is_read_once(tmp_path):
     write(tmp_path, "20-more.rules", 'include "00-common.rules"\n')
     files = read_ok(tmp_path)
     assert [r.id for r in files.rules] == ["00-common.rules:purpose"]
+
+
+def test_doc_string_over_two_lines_is_called_unterminated(tmp_path):
+    from manualplan.errors import SourceError
+    from manualplan.rules import load_rules
+    path = tmp_path / "doc.rules"
+    path.write_text('stage prune\n\nrule r:\n    "doc that spans\n    two lines"\n'
+                    '    match S=s > VP\n    do prune s\n', encoding="utf-8")
+    with pytest.raises(SourceError) as err:
+        load_rules([path])
+    message = str(err.value)
+    assert f"{path}:4:5: error: unterminated string" in message
+    assert 'start another "..." on the next line' in message

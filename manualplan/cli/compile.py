@@ -69,9 +69,9 @@ def render_table(plan, source_text: str | None = None) -> str:
         if step.times != 1:
             notes.append(f"×{step.times}")
         if step.condition:
-            notes.append(f"if: {step.condition}")
+            notes.append(step.condition.text)
         if step.until:
-            notes.append(f"until: {step.until}")
+            notes.append(step.until.text)
         location = f"{step.location.relation} {step.location.object.name}" if step.location else ""
         rows.append((str(step.sentence or ""), step.action, _object_text(step.object), location,
                      "; ".join(notes)))

@@ -24,8 +24,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from manualplan.plan.lexicon import VerbLexicon
-from manualplan.plan.model import (ActionKind, Constraint, Diagnostic, Location, ObjectRef, Plan,
-                                   SentenceInfo, Step)
+from manualplan.plan.model import (ActionKind, Condition, Constraint, Diagnostic, Location,
+                                   ObjectRef, Plan, SentenceInfo, Step)
 from manualplan.plan.objects import PRONOUNS, detokenize, object_ref
 
 NEEDS_HELD = frozenset({ActionKind.PLACE, ActionKind.INSERT, ActionKind.POUR})
@@ -138,8 +138,8 @@ class _Draft:
     rule: str
     span: tuple[int, int] | None
     times: int = 1
-    condition: str | None = None
-    until: str | None = None
+    condition: Condition | None = None
+    until: Condition | None = None
     negated: bool = False
 
     def to_step(self, step_id: str) -> Step:
@@ -216,9 +216,9 @@ def _apply_modifiers(draft: _Draft, rec, modifiers) -> _Draft:
             if n is not None:
                 changes["times"] = n
         elif kind == "condition" and phrase is not None:
-            changes["condition"] = detokenize(phrase.words)
+            changes["condition"] = Condition.from_text(detokenize(phrase.words))
         elif kind == "until" and phrase is not None:
-            changes["until"] = detokenize(phrase.words)
+            changes["until"] = Condition.from_text(detokenize(phrase.words))
     return _replace(draft, **changes) if changes else draft
 
 

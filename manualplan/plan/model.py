@@ -78,6 +78,23 @@ class Location:
 
 
 @dataclass(frozen=True)
+class Condition:
+    """When a step applies ("If the tank is empty") or when it stops ("until it clicks").
+
+    `kind` is the word that introduces the clause ("if", "when", "until", …); the JSON form
+    is the clause's text, which starts with that word.
+    """
+
+    kind: str
+    text: str
+
+    @classmethod
+    def from_text(cls, text: str) -> "Condition":
+        first = text.split(None, 1)[0].lower() if text.strip() else ""
+        return cls(kind=first, text=text)
+
+
+@dataclass(frozen=True)
 class Step:
     id: str
     sentence: int | None
@@ -87,8 +104,8 @@ class Step:
     object: ObjectRef | None = None
     location: Location | None = None
     times: int = 1
-    condition: str | None = None
-    until: str | None = None
+    condition: Condition | None = None
+    until: Condition | None = None
     implied: bool = False
     rule: str = ""
     span: tuple[int, int] | None = None
@@ -99,11 +116,12 @@ class Step:
             "kind": self.kind.value, "verb": self.verb,
             "object": self.object.to_json() if self.object else None,
             "location": self.location.to_json() if self.location else None,
-            "times": self.times, "condition": self.condition, "implied": self.implied,
+            "times": self.times, "condition": self.condition.text if self.condition else None,
+            "implied": self.implied,
             "rule": self.rule,
         }
         if self.until is not None:
-            data["until"] = self.until
+            data["until"] = self.until.text
         if self.span is not None:
             data["span"] = list(self.span)
         return data
@@ -121,10 +139,14 @@ class Step:
             verb=data.get("verb", ""),
             object=ObjectRef.from_json(data["object"]) if data.get("object") else None,
             location=Location.from_json(data["location"]) if data.get("location") else None,
-            times=int(data.get("times", 1)), condition=data.get("condition"),
-            until=data.get("until"), implied=bool(data.get("implied", False)),
+            times=int(data.get("times", 1)), condition=_condition(data.get("condition")),
+            until=_condition(data.get("until")), implied=bool(data.get("implied", False)),
             rule=data.get("rule", ""),
             span=tuple(data["span"]) if data.get("span") else None)
+
+
+def _condition(text: str | None) -> Condition | None:
+    return Condition.from_text(text) if text else None
 
 
 @dataclass(frozen=True)

@@ -276,6 +276,12 @@ def _syntax_error(e: Exception, text: str, source: str, last_item: bool) -> Sour
         return SourceError(f"unexpected character {char!r}", source=source, text=text,
                            line=e.line, column=e.column,
                            expected=_describe_expected(e.allowed or ()) or None)
+    if isinstance(e, UnexpectedToken) and _is_unterminated_string(e.token):
+        return SourceError(
+            'unterminated string: a "quoted string" ends on the line it starts on',
+            source=source, text=text, line=e.token.line or 1, column=e.token.column or 1,
+            expected='a closing " on this line; to go on, close it here and start another '
+                     '"..." on the next line')
     if isinstance(e, UnexpectedToken):
         what, line, column = _describe_token(e.token, last_item)
         expected = _describe_expected(e.expected or ())
@@ -289,6 +295,12 @@ def _syntax_error(e: Exception, text: str, source: str, last_item: bool) -> Sour
     return SourceError(f"cannot parse: {e}", source=source, text=text)
 
 
+def _is_unterminated_string(token) -> bool:
+    value = str(token).rstrip("\r\n")
+    return value.startswith('"') and RF_STRING.match(value) is None
+
+
+RF_STRING = re.compile(r'"(?:[^"\\\r\n]|\\.)*"')   # as the grammar's RF_STRING
 _TOP_LEVEL = re.compile(r"[^\s#]")
 
 

@@ -36,15 +36,15 @@ def read_trees(text: str, source: str = "<string>") -> list[Tree]:
             if not stack:
                 raise TreeSyntaxError.at_offset(
                     "unbalanced ')': no tree is open here", text=text, offset=offset, source=source)
-            label, kids, _ = stack.pop()
+            label, kids, start = stack.pop()
             expect_label = False
+            if not label and not kids:
+                raise TreeSyntaxError.at_offset("empty brackets '()': a node needs a label or "
+                                                "children", text=text, offset=start, source=source)
             node: Nested = (label, kids) if kids else label
             if stack:
                 stack[-1][1].append(node)
             else:
-                if node == "":
-                    raise TreeSyntaxError.at_offset("empty tree '()'", text=text, offset=offset,
-                                                    source=source)
                 trees.append(Tree(node))
         else:
             if not stack:
