@@ -3,8 +3,8 @@
 The steps a PR2 can do are done (lift the front facing, place the K-Cup into the housing,
 lower the facing, press the water marking button, close the tank cover, place the cup on
 the drip tray, press BREWNOW); the rest are skipped with their reasons: placing the brewer
-(fixed here), the protective sheet (not in this world: `--skip-unknown`), plugging in and
-filling with water (no primitive).
+(fixed here), the protective sheet (named in the manifest as not modelled), plugging in and
+filling with water (no primitive). An object the world does not have is still an error.
 """
 
 from __future__ import annotations
@@ -31,19 +31,24 @@ pytestmark = [
 PLAN = ROOT / "tests/data/plans/text2.json"
 WORLD = ROOT / "worlds/coffee_maker.yaml"
 DONE = {"3.1", "4.0", "4.1", "5.1", "6.1", "8.1", "9.0", "9.1", "10.1"}
-SKIPPED = {"1.1": "fixed", "1.2": "protective sheet", "1.3": "plug", "7.1": "fill"}
+SKIPPED = {"1.1": "fixed", "1.2": "not modelled", "1.3": "plug", "7.1": "fill"}
 
 
-def test_unknown_objects_are_refused_without_skip_unknown(capsys):
-    assert main(["simulate", str(PLAN), "--world", str(WORLD)]) == 2
+def test_an_object_the_world_lacks_is_refused_with_the_candidates(tmp_path, capsys):
+    plan = json.loads(PLAN.read_text(encoding="utf-8"))
+    sheet = next(s for s in plan["steps"] if s["id"] == "1.2")
+    sheet["object"] = {"head": "filter", "modifiers": ["water"], "text": "water filter"}
+    path = tmp_path / "text2_filter.json"
+    path.write_text(json.dumps(plan), encoding="utf-8")
+    assert main(["simulate", str(path), "--world", str(WORLD)]) == 2
     err = capsys.readouterr().err
-    assert "protective sheet" in err and "Brewer" in err
+    assert "water filter" in err and "Brewer" in err and "Traceback" not in err
 
 
 @pytest.fixture(scope="module")
 def text2_report(tmp_path_factory):
     out = tmp_path_factory.mktemp("text2") / "report.json"
-    code = main(["simulate", str(PLAN), "--world", str(WORLD), "--skip-unknown",
+    code = main(["simulate", str(PLAN), "--world", str(WORLD),
                  "--drake-models", str(DRAKE_MODELS), "--format", "json", "-o", str(out)])
     return code, json.loads(out.read_text(encoding="utf-8"))
 
@@ -64,12 +69,6 @@ def test_text2_skips_what_a_pr2_cannot_do_with_reasons(text2_report):
     assert by_id["3.1"]["effect"]["measured"]["final"] >= 1.1
 
 
-KCUP_SLIPS = ("known bug: Text 2 does not yet run to its end on the current coffee maker "
-              "(last seen: step 8.1, after the earlier steps the push on the open tank cover "
-              "moves it only 1.10 -> 1.07 rad; closing it from a fresh world passes)")
-
-
-@pytest.mark.xfail(reason=KCUP_SLIPS, strict=False)
 def test_text2_does_every_step_a_pr2_can(text2_report):
     code, report = text2_report
     by_id = {s["id"]: s for s in report["steps"]}
@@ -79,7 +78,6 @@ def test_text2_does_every_step_a_pr2_can(text2_report):
     assert code == 0
 
 
-@pytest.mark.xfail(reason=KCUP_SLIPS, strict=False)
 def test_text2_effects_are_measured(text2_report):
     _, report = text2_report
     by_id = {s["id"]: s for s in report["steps"]}

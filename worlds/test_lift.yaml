@@ -23,7 +23,7 @@ directives:
 
 manualplan:
   robot:
-    base: [0.0, 0.0, 0.0]
+    base: [-0.15, 0.0, 0.0]   # back from the counter: at x = 0 the ready arm rests on the facing
     joints: {torso_lift_joint: 0.2}
   regions:
     kcup_housing:

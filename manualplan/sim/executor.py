@@ -18,7 +18,7 @@ import numpy as np
 from manualplan.errors import ManualplanError
 from manualplan.plan.model import ActionKind, Plan, Step
 from manualplan.sim.ik import IkSolver
-from manualplan.sim.motion import MotionContext
+from manualplan.sim.motion import MotionContext, back_to_ready
 from manualplan.sim.primitives import Effect
 from manualplan.sim.report import Report, Status, StepReport
 from manualplan.sim.scene import Station, StationConfig
@@ -128,6 +128,8 @@ class Executor:
         except ManualplanError:
             raise
         status = Status.DONE if effect.ok else Status.FAILED
+        if effect.ok and self.held is None:
+            back_to_ready(self.ctx)
         return self._report(step, status, effect.message, effect,
                             self.station.time - sim_start, time.perf_counter() - wall_start)
 

@@ -22,6 +22,8 @@ CAREFUL_SPEED = 0.5      # share of the speeds while carrying an object
 TORSO_SPEED = 0.05       # m/s: the torso lift is heavy and slow to track
 MIN_SEGMENT = 0.4        # s
 STRAIGHT_STEP = 0.03     # m between IK waypoints of a straight tool move
+CLEAR_BACK = 0.10        # m the tool draws back towards the base before going home
+CLEAR_DOWN = 0.05        # m, and down
 
 
 @dataclass(frozen=True)
@@ -203,3 +205,29 @@ def play_knots(ctx: MotionContext, knots: list[Knot],
         if piece[-1].converge:
             total += station.converge(monitor=monitor)
     return total
+
+
+def back_to_ready(ctx: MotionContext, monitor: Callable[[Station], None] | None = None) -> float:
+    """Draw the tool back towards the base and down, then bring base, torso and arm to the
+    start posture (the gripper as it is). Every step then starts as in a fresh world: a
+    torso raising with the hand still under a raised facing would push the facing up, and a
+    torso left raised reaches low parts over the appliance. Returns the motion's duration."""
+    station = ctx.station
+    tool = station.tool_pose()
+    base = station.body_pose(station.plant.GetBodyByName("base_link", station.robot))
+    back = base.translation() - tool.translation()
+    back[2] = 0.0
+    total = 0.0
+    if np.linalg.norm(back) > 1e-6:
+        p = tool.translation() + CLEAR_BACK * back / np.linalg.norm(back) \
+            - np.array([0.0, 0.0, CLEAR_DOWN])
+        target = PoseTarget(tuple(p), approach=tuple(tool.rotation().matrix()[:, 0]),
+                            approach_tolerance=0.6, position_tolerance=0.02)
+        try:
+            total += run_keyframes(ctx, [Keyframe("clear of the appliance", target)], monitor)
+        except MotionError:
+            pass    # hemmed in: go home from here
+    home = station.home_actuated_positions()
+    gripper = station.actuated_index(GRIPPER_JOINT)
+    home[gripper] = station.commanded_positions()[gripper]
+    return total + play_knots(ctx, [Knot(home, None, MIN_SEGMENT, converge=True)], monitor)

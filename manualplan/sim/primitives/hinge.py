@@ -9,7 +9,7 @@ from dataclasses import replace
 import numpy as np
 
 from manualplan.sim.ik import PoseTarget
-from manualplan.sim.motion import (Keyframe, MotionContext, MotionError, play_knots, run_keyframes,
+from manualplan.sim.motion import (Keyframe, MotionContext, play_knots, run_keyframes,
                                    solve_keyframes)
 from manualplan.sim.primitives import Effect, attempt, rounded
 from manualplan.sim.primitives.press import fingertip_target
@@ -23,8 +23,6 @@ SPEED = 0.5              # rad/s along the path
 PUSH_TILT = 1.2          # rad the gripper may point away from the push direction
 LET_GO_PUSH = 0.015      # m further along the path while the fingers open
 HELD_TILT = 0.4          # rad the gripper may turn on a held handle as the part swings
-CLEAR_BACK = 0.10        # m the tool draws back towards the base before a stance move
-CLEAR_DOWN = 0.05        # m, and down
 REPLAN = 0.02            # rad (or m) the part may move during the stance move before replanning
 
 
@@ -84,7 +82,6 @@ def _articulate(ctx, joint, raising, threshold, handle, push) -> Effect:
         a = read()
         extreme[0] = max(extreme[0], a) if raising else min(extreme[0], a)
 
-    clear_of_the_appliance(ctx)
     stance, frames = articulation_frames(ctx, joint, raising, threshold, handle, push,
                                          use_handle, start)
     knots = solve_keyframes(ctx, [stance, *frames])   # all reachable before anything moves
@@ -107,27 +104,6 @@ def _articulate(ctx, joint, raising, threshold, handle, push) -> Effect:
                                       f"(threshold {threshold:.2f})")
     return Effect(False, measured, f"{joint.name()} ended at {final:.2f}, not past "
                                    f"{threshold:.2f} (reached {extreme[0]:.2f} on the way)")
-
-
-def clear_of_the_appliance(ctx: MotionContext) -> None:
-    """Draw the tool back towards the base and down before a stance move: raising the torso
-    with the hand still under a raised part (after placing a K-Cup under the facing) would
-    push the part up. Skipped when even that short move has no IK solution."""
-    station = ctx.station
-    tool = station.tool_pose()
-    base = station.body_pose(station.plant.GetBodyByName("base_link", station.robot))
-    back = base.translation() - tool.translation()
-    back[2] = 0.0
-    if np.linalg.norm(back) < 1e-6:
-        return
-    back /= np.linalg.norm(back)
-    p = tool.translation() + CLEAR_BACK * back - np.array([0.0, 0.0, CLEAR_DOWN])
-    target = PoseTarget(tuple(p), approach=tuple(tool.rotation().matrix()[:, 0]),
-                        approach_tolerance=0.6, position_tolerance=0.02)
-    try:
-        run_keyframes(ctx, [Keyframe("clear of the appliance", target)])
-    except MotionError:
-        pass
 
 
 def articulation_frames(ctx, joint, raising, threshold, handle, push, use_handle, start):

@@ -157,9 +157,12 @@ def _place(ctx, body, target, region, from_above, near, upright_deg) -> Effect:
         miss[2] = 0.0
         if np.linalg.norm(miss) < CORRECTION_TOLERANCE:
             break
+        try:
+            run_keyframes(ctx, [Keyframe("correct", at(up=clearance, shift=shift + miss),
+                                         touching=touching, careful=True)])
+        except MotionError:
+            break       # set down uncorrected: the region check below still measures it
         shift = shift + miss
-        run_keyframes(ctx, [Keyframe("correct", at(up=clearance, shift=shift),
-                                     touching=touching, careful=True)])
     run_keyframes(ctx, [
         # Down onto the support (a little into it: the grasp gives) so the support's friction
         # holds the object while the fingers open, instead of a finger dragging it along.
