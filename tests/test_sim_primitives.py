@@ -6,45 +6,16 @@ world keeps its state between them (what was opened stays open), as in a real ru
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
 
 import pytest
 
 pytest.importorskip("pydrake")
 
-from manualplan.plan.model import ActionKind, Location, ObjectRef, Plan, Step  # noqa: E402
-from manualplan.sim.executor import Executor  # noqa: E402
 from manualplan.sim.report import Status  # noqa: E402
-from manualplan.sim.scene import StationConfig  # noqa: E402
-from manualplan.sim.world import load_world  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
-SHARED = ROOT.parent / "shared"
-DRAKE_MODELS = Path(os.environ.get("MANUALPLAN_DRAKE_MODELS", SHARED / "drake_models"))
-pytestmark = [
-    pytest.mark.slow,
-    pytest.mark.skipif(not (DRAKE_MODELS / "pr2_description").is_dir(),
-                       reason=f"no local drake_models at {DRAKE_MODELS} (the PR2 model)"),
-]
+from sim_support import SIM_MARKS, step, plan_of, executor_for  # noqa: E402
 
-
-def step(kind: str, head: str, mods=(), *, location=None, times=1, id="s1") -> Step:
-    loc = None
-    if location is not None:
-        relation, where = location
-        loc = Location(relation, ObjectRef(where.split()[-1], tuple(where.split()[:-1])))
-    return Step(id=id, sentence=1, action=kind, kind=ActionKind(kind),
-                object=ObjectRef(head, tuple(mods)), location=loc, times=times)
-
-
-def plan_of(*steps: Step) -> Plan:
-    return Plan(source="<test>", title=None, steps=tuple(steps))
-
-
-def executor_for(world: str) -> Executor:
-    return Executor(load_world(ROOT / "worlds" / f"{world}.yaml"),
-                    StationConfig(drake_models=DRAKE_MODELS))
+pytestmark = SIM_MARKS
 
 
 @pytest.fixture(scope="module")

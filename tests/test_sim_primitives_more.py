@@ -6,46 +6,23 @@ One executor per world, shared by that world's tests in file order (state carrie
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
 
 import pytest
 
 pytest.importorskip("pydrake")
 
-from manualplan.plan.model import ActionKind, Location, ObjectRef, Plan, Step  # noqa: E402
+from manualplan.plan.model import Step  # noqa: E402
 from manualplan.sim.executor import Executor  # noqa: E402
 from manualplan.sim.report import Status  # noqa: E402
-from manualplan.sim.scene import StationConfig  # noqa: E402
-from manualplan.sim.world import load_world  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
-SHARED = ROOT.parent / "shared"
-DRAKE_MODELS = Path(os.environ.get("MANUALPLAN_DRAKE_MODELS", SHARED / "drake_models"))
-pytestmark = [
-    pytest.mark.slow,
-    pytest.mark.skipif(not (DRAKE_MODELS / "pr2_description").is_dir(),
-                       reason=f"no local drake_models at {DRAKE_MODELS} (the PR2 model)"),
-]
+from sim_support import SIM_MARKS, executor_for, plan_of, step  # noqa: E402
 
-
-def step(kind: str, head: str, mods=(), *, location=None, id="s1") -> Step:
-    loc = None
-    if location is not None:
-        relation, where = location
-        loc = Location(relation, ObjectRef(where.split()[-1], tuple(where.split()[:-1])))
-    return Step(id=id, sentence=1, action=kind, kind=ActionKind(kind),
-                object=ObjectRef(head, tuple(mods)), location=loc)
+pytestmark = SIM_MARKS
 
 
 def run_one(ex: Executor, s: Step):
-    (result,) = ex.run(Plan(source="<test>", title=None, steps=(s,))).steps
+    (result,) = ex.run(plan_of(s)).steps
     return result
-
-
-def executor_for(world: str) -> Executor:
-    return Executor(load_world(ROOT / "worlds" / f"{world}.yaml"),
-                    StationConfig(drake_models=DRAKE_MODELS))
 
 
 def position_of(ex: Executor, name: str):

@@ -10,8 +10,6 @@ filling with water (no primitive). An object the world does not have is still an
 from __future__ import annotations
 
 import json
-import os
-from pathlib import Path
 
 import pytest
 
@@ -19,14 +17,9 @@ pytest.importorskip("pydrake")
 
 from manualplan.cli.main import main  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
-SHARED = ROOT.parent / "shared"
-DRAKE_MODELS = Path(os.environ.get("MANUALPLAN_DRAKE_MODELS", SHARED / "drake_models"))
-pytestmark = [
-    pytest.mark.slow,
-    pytest.mark.skipif(not (DRAKE_MODELS / "pr2_description").is_dir(),
-                       reason=f"no local drake_models at {DRAKE_MODELS} (the PR2 model)"),
-]
+from sim_support import DRAKE_MODELS, ROOT, SIM_MARKS  # noqa: E402
+
+pytestmark = SIM_MARKS
 
 PLAN = ROOT / "tests/data/plans/text2.json"
 WORLD = ROOT / "worlds/coffee_maker.yaml"

@@ -502,26 +502,15 @@ def _thresholds(src, m, high: str, low: str, what: str) -> tuple[float, float]:
     return hi, lo
 
 
-def _hinge(src, node, model, models) -> Hinge:
-    m = src.mapping(node, "hinge", required=("joint", "open_threshold", "closed_threshold"),
-                    optional=("handle", "push"))
-    hi, lo = _thresholds(src, m, "open_threshold", "closed_threshold", "hinge")
-    return Hinge(joint=_ref(src, m["joint"], model, "hinge joint", models),
-                 open_threshold=hi, closed_threshold=lo,
-                 handle=_grasp(src, m["handle"], model, models, "hinge handle")
-                 if "handle" in m else None,
-                 push=_push(src, m["push"], model, models, "hinge push") if "push" in m else None)
-
-
-def _lift(src, node, model, models) -> Lift:
-    m = src.mapping(node, "lift", required=("joint", "up_threshold", "down_threshold"),
-                    optional=("handle", "push"))
-    hi, lo = _thresholds(src, m, "up_threshold", "down_threshold", "lift")
-    return Lift(joint=_ref(src, m["joint"], model, "lift joint", models),
-                up_threshold=hi, down_threshold=lo,
-                handle=_grasp(src, m["handle"], model, models, "lift handle")
-                if "handle" in m else None,
-                push=_push(src, m["push"], model, models, "lift push") if "push" in m else None)
+def _articulated(src, node, model, models, kind: str, cls, high: str, low: str):
+    """A hinge or a lift part: a joint, its two thresholds, an optional handle and push point."""
+    m = src.mapping(node, kind, required=("joint", high, low), optional=("handle", "push"))
+    hi, lo = _thresholds(src, m, high, low, kind)
+    return cls(joint=_ref(src, m["joint"], model, f"{kind} joint", models),
+               handle=_grasp(src, m["handle"], model, models, f"{kind} handle")
+               if "handle" in m else None,
+               push=_push(src, m["push"], model, models, f"{kind} push") if "push" in m else None,
+               **{high: hi, low: lo})
 
 
 def _knob(src, node, model, models) -> Knob:
@@ -591,8 +580,10 @@ def _element(src: _Source, node, models, regions: dict[str, Region]) -> Element:
         grasps=tuple(_grasp(src, g, model, models, "grasp")
                      for g in src.sequence(m["grasps"], "grasps")) if "grasps" in m else (),
         press=_press(src, m["press"], model, models) if "press" in m else None,
-        hinge=_hinge(src, m["hinge"], model, models) if "hinge" in m else None,
-        lift=_lift(src, m["lift"], model, models) if "lift" in m else None,
+        hinge=_articulated(src, m["hinge"], model, models, "hinge", Hinge,
+                           "open_threshold", "closed_threshold") if "hinge" in m else None,
+        lift=_articulated(src, m["lift"], model, models, "lift", Lift,
+                          "up_threshold", "down_threshold") if "lift" in m else None,
         knob=_knob(src, m["knob"], model, models) if "knob" in m else None,
         region=region, places=tuple(places.items()),
         note=src.string(m["note"], "element note") if "note" in m else "")
