@@ -15,15 +15,18 @@ import os
 import stat
 import sys
 import tempfile
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 
 from manualplan import limits
-from manualplan.errors import ManualplanError, SourceError, position_of
+from manualplan.errors import ManualplanError, SourceError
 
 # UTF-32's marks first: UTF-32-LE's begins with UTF-16-LE's.
 _BOMS = ((b"\xff\xfe\x00\x00", "utf-32", "UTF-32"), (b"\x00\x00\xfe\xff", "utf-32", "UTF-32"),
          (b"\xff\xfe", "utf-16", "UTF-16"), (b"\xfe\xff", "utf-16", "UTF-16"))
+
+# Text whose first 8 KiB hold a NUL byte is taken for a binary file.
+_BINARY_SNIFF = 8192
 
 
 def read_text(path: str | Path) -> str:
@@ -36,18 +39,37 @@ def read_bytes(path: str | Path) -> bytes:
     p = Path(path)
     try:
         with open(p, "rb") as f:
-            mode = os.fstat(f.fileno()).st_mode
-            if stat.S_ISDIR(mode):
-                raise IsADirectoryError
-            if not (stat.S_ISREG(mode) or stat.S_ISFIFO(mode)):
-                raise ManualplanError(f"{p}: is a device or socket, not a file")
+            _check_readable_kind(f, str(p))
             return _read_bounded(f, str(p))
-    except FileNotFoundError:
-        raise ManualplanError(f"{p}: no such file") from None
-    except IsADirectoryError:
-        raise ManualplanError(f"{p}: is a directory, not a file") from None
     except OSError as e:
-        raise ManualplanError(f"{p}: cannot read: {e.strerror}") from None
+        raise _unreadable(p, e) from None
+
+
+def _check_readable_kind(f, name: str) -> None:
+    """Only regular files and pipes are read: a device such as /dev/zero never ends."""
+    mode = os.fstat(f.fileno()).st_mode
+    if stat.S_ISDIR(mode):
+        raise IsADirectoryError
+    if not (stat.S_ISREG(mode) or stat.S_ISFIFO(mode)):
+        raise ManualplanError(f"{name}: is a device or socket, not a file")
+
+
+def _unreadable(p: Path, e: OSError) -> ManualplanError:
+    if isinstance(e, FileNotFoundError):
+        return ManualplanError(f"{p}: no such file")
+    if isinstance(e, IsADirectoryError):
+        return ManualplanError(f"{p}: is a directory, not a file")
+    return ManualplanError(f"{p}: cannot read: {e.strerror}")
+
+
+def read_input(path: str | Path) -> tuple[str, str]:
+    """The text of the input a user named on the command line, and the name messages give
+    it: `-` is standard input, named `<stdin>`, and gets the same checks as a file."""
+    if str(path) == "-":
+        if sys.stdin.isatty():      # nothing piped in: say what the wait is for
+            print("reading standard input (end it with Ctrl-D)", file=sys.stderr, flush=True)
+        return read_stdin(), "<stdin>"
+    return read_text(path), str(path)
 
 
 def read_stdin() -> str:
@@ -69,11 +91,11 @@ def decode_text(data: bytes, name: str) -> str:
     encoding = _other_unicode(data)
     if encoding:
         raise ManualplanError(f"{name}: is {encoding} text; save the file as UTF-8")
-    if b"\x00" in data[:8192]:
-        if _looks_utf16(data[:8192]):
+    if b"\x00" in data[:_BINARY_SNIFF]:
+        if _looks_utf16(data[:_BINARY_SNIFF]):
             raise ManualplanError(f"{name}: looks like UTF-16 text (every other byte is NUL); "
                                   "save the file as UTF-8")
-        raise ManualplanError(f"{name}: looks like a binary file (it contains NUL bytes), not text")
+        raise _binary(name)
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as e:
@@ -84,6 +106,10 @@ def decode_text(data: bytes, name: str) -> str:
         raise SourceError.at_offset(
             f"not valid UTF-8 (byte 0x{data[e.start]:02x}); save the file as UTF-8",
             text=text, offset=len(before), source=name) from None
+
+
+def _binary(name: str) -> ManualplanError:
+    return ManualplanError(f"{name}: looks like a binary file (it contains NUL bytes), not text")
 
 
 def _other_unicode(data: bytes) -> str | None:
@@ -182,3 +208,62 @@ def _mode_for(target: Path) -> int:
         umask = os.umask(0)
         os.umask(umask)
         return 0o666 & ~umask
+
+
+# -- streaming and listing ---------------------------------------------------------------
+
+def iter_lines(path: str | Path) -> Iterator[str]:
+    """The lines of the UTF-8 file at `path` (`-`: standard input) one at a time, split at
+    "\\n" only (each keeps its "\\n"), checked as `read_text` checks a whole file; an error
+    in the bytes names its line and column. For files too big to hold whole: the file may be
+    of any size, but a line is bounded by `limits.INPUT_BYTES` (`/dev/zero` is one endless
+    line) and devices are refused unread."""
+    cap = limits.INPUT_BYTES.value()
+    name = "<stdin>" if str(path) == "-" else str(path)
+    try:
+        stream = sys.stdin.buffer if name == "<stdin>" else open(path, "rb")
+    except OSError as e:
+        raise _unreadable(Path(path), e) from None
+    read = 0
+    try:
+        if stream is not sys.stdin.buffer:
+            _check_readable_kind(stream, name)
+        for number, raw in enumerate(iter(lambda: stream.readline(cap + 1), b""), 1):
+            if len(raw) > cap:
+                raise limits.INPUT_BYTES.exceeded(f"{name}:{number}: the line is too long")
+            if read < _BINARY_SNIFF and b"\x00" in raw[:_BINARY_SNIFF - read]:
+                raise _binary(name)
+            if number == 1 and raw.startswith(b"\xef\xbb\xbf"):
+                raw = raw[3:]
+            read += len(raw)
+            try:
+                yield raw.decode("utf-8")
+            except UnicodeDecodeError as e:
+                raise _not_utf8(name, number, raw, e) from None
+    except OSError as e:     # a read error: not what `open` raises, but the path says where
+        raise _unreadable(Path(path), e) from None
+    finally:
+        if stream is not sys.stdin.buffer:
+            stream.close()
+
+
+def _not_utf8(name: str, number: int, raw: bytes, e: UnicodeDecodeError) -> ManualplanError:
+    before = raw[:e.start].decode("utf-8")
+    return SourceError(f"not valid UTF-8 (byte 0x{raw[e.start]:02x}); save the file as UTF-8",
+                       source=name, text="\n" * (number - 1) + raw.decode("utf-8", "replace"),
+                       line=number, column=len(before) + 1)
+
+
+def files_under(directory: str | Path, suffixes: tuple[str, ...], what: str) -> list[str]:
+    """The files under `directory` (and its subdirectories, hidden ones left out) whose names
+    end in one of `suffixes`, sorted by path; an error naming `what` was looked for if there
+    are none."""
+    root = Path(directory)
+    found = sorted((p for p in root.rglob("*")
+                    if p.name.endswith(suffixes) and p.is_file()
+                    and not any(part.startswith(".") for part in p.relative_to(root).parts)),
+                   key=lambda p: p.parts)
+    if not found:
+        raise ManualplanError(f"{root}: is a directory with no {what} in it "
+                              f"(looked for names ending in {', '.join(suffixes)})")
+    return [str(p) for p in found]

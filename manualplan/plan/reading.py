@@ -20,7 +20,7 @@ from typing import Any
 from manualplan import limits
 from manualplan.errors import ManualplanError, SourceError, SourceErrors, position_of
 from manualplan.io import read_text
-from manualplan.plan.model import SCHEMA_ID, Plan, plan_schema
+from manualplan.plan.model import READABLE_SCHEMAS, Plan, plan_schema
 from manualplan.structured import JsonPath, json_locations, parse_json
 
 # At most this many problems are listed; a file that is not a plan at all would list hundreds.
@@ -35,10 +35,11 @@ def read_plan(path: str | Path) -> Plan:
 def plan_from_text(text: str, source: str) -> Plan:
     """The plan in the JSON `text` of the file `source`, checked against the schema."""
     data = parse_json(text, source)
-    if not isinstance(data, dict) or data.get("schema") != SCHEMA_ID:
+    if not isinstance(data, dict) or data.get("schema") not in READABLE_SCHEMAS:
         got = data.get("schema") if isinstance(data, dict) else type(data).__name__
+        wanted = " or ".join(map(repr, READABLE_SCHEMAS))
         raise ManualplanError(f"{source}: not a manualplan plan: expected schema "
-                              f"{SCHEMA_ID!r}, got {got!r}")
+                              f"{wanted}, got {got!r}")
     problems = sorted(_problems(data), key=lambda p: _path_key(p[0]))
     if problems:
         raise _positioned(problems, text, source)
@@ -60,7 +61,10 @@ def check_times(plan: Plan) -> None:
 @cache
 def _validator():
     import jsonschema
-    return jsonschema.Draft202012Validator(plan_schema(reading=True))
+    schema = plan_schema(reading=True)
+    # A /1 plan is a /2 plan without the keys /2 added, all of which have defaults.
+    schema["properties"]["schema"] = {"enum": list(READABLE_SCHEMAS)}
+    return jsonschema.Draft202012Validator(schema)
 
 
 Problem = tuple[JsonPath, str, bool]      # where, what, whether it is about the key

@@ -14,7 +14,7 @@ import pytest
 from manualplan.errors import SourceError, SourceErrors
 from manualplan.limits import LimitError
 from manualplan.rules import check_rules
-from tests.support import DATA, run_cli
+from tests.support import run_cli
 
 THERMOS = "thermos_pot"
 
