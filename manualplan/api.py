@@ -17,13 +17,12 @@ point at), never tracebacks from deep inside a stage.
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Union
 
-from manualplan.errors import ManualplanError, SourceError
+from manualplan.errors import ManualplanError
 
 if TYPE_CHECKING:
     from manualplan.parse import ParsedSentence, ParserBackend
@@ -175,24 +174,23 @@ def parser_options(parser: str | ParserBackend, stanza_dir: str | os.PathLike | 
 
 
 def load_plan(path: str | os.PathLike) -> Plan:
-    """The plan in a `manualplan.plan/1` JSON file (what `compile --format json` writes)."""
+    """The plan in a `manualplan.plan/2` (or /1) JSON file, what `compile --format json`
+    writes, checked against the plan schema."""
     from manualplan.io import read_text
 
     return plan_from_json(read_text(path), os.fspath(path))
 
 
 def plan_from_json(text: str, source: str) -> Plan:
-    """The plan in JSON `text`; a SourceError at the line and column where the JSON breaks."""
-    from manualplan.plan.model import Plan
+    """The plan in JSON `text`, checked against the plan schema; a SourceError at the line
+    and column of each problem (where the JSON breaks, or an item the schema refuses)."""
+    from manualplan.plan.reading import check_times, plan_from_text
 
     if not text.strip():
         raise ManualplanError(f"{source}: empty, not a plan")
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise SourceError(f"not valid JSON: {e.msg}", source=source, text=text, line=e.lineno,
-                          column=e.colno) from None
-    return Plan.from_json(data)
+    plan = plan_from_text(text, source)
+    check_times(plan)
+    return plan
 
 
 def looks_like_json(text: str, source: str) -> bool:

@@ -7,6 +7,7 @@ never shows a traceback for one of these.
 
 from __future__ import annotations
 
+import re
 import unicodedata
 from dataclasses import dataclass, field
 
@@ -77,6 +78,19 @@ def display_width(text: str) -> int:
     return width
 
 
+# Characters a terminal acts on instead of showing: C0/C1 controls (ESC starts colour,
+# title and clear-screen sequences) and the bidirectional overrides that reorder a line.
+_TERMINAL_CONTROLS = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069]")
+
+
+def printable(text: str) -> str:
+    """`text` safe to print on a terminal: every control character but newline and tab is
+    written as an escape (`\\x1b`), so a manual's title cannot recolour or clear the screen."""
+    if text.isprintable():
+        return text
+    return _TERMINAL_CONTROLS.sub(lambda m: ascii(m.group())[1:-1], text)
+
+
 class SourceError(ManualplanError):
     """An error at a position in a source text: `path:line:col: message`, the line and a caret."""
 
@@ -109,3 +123,19 @@ class SourceError(ManualplanError):
             head += f"\n    expected {self.expected}"
         excerpt = caret_excerpt(self.text, self.line, self.column) if self.text else ""
         return f"{head}\n{excerpt}" if excerpt else head
+
+
+class SourceErrors(SourceError):
+    """Several problems at once (a file checked whole); `errors` holds each, in file order,
+    and the message lists them all. Its own position is the first one's."""
+
+    def __init__(self, errors: list[SourceError]):
+        first = errors[0]
+        self.errors = list(errors)
+        super().__init__(first.message, source=first.source, text=first.text, line=first.line,
+                         column=first.column, expected=first.expected)
+        self.args = ("\n".join(str(e) for e in self.errors),)
+
+    def __str__(self) -> str:
+        return self.args[0]
+

@@ -72,6 +72,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     files.add_argument("-e", dest="extensions", action="append", metavar="EXT",
                        help="in a directory, read the files ending in EXT (.txt or txt) "
                        "instead; repeat it for several")
+    parser.add_argument("--max-matches", type=int, metavar="N",
+                        help="stop with an error (exit 3) when one tree has more than N matches "
+                             "(default 100,000, or $MANUALPLAN_MAX_MATCHES)")
     parser.set_defaults(run=run)
 
 
@@ -84,6 +87,10 @@ def run(args: argparse.Namespace) -> int:
 
     _check_flags(args)
     pattern = compile_pattern(args.pattern, source="<pattern>")
+    if args.max_matches is not None:
+        if args.max_matches < 1:
+            raise ManualplanError(f"--max-matches {args.max_matches}: give 1 or more")
+        pattern.max_matches = args.max_matches
     missing = [h for h in args.handles or () if h not in pattern.names]
     if missing:
         named = ", ".join(sorted(pattern.names)) or "none"
@@ -93,11 +100,12 @@ def run(args: argparse.Namespace) -> int:
                 else TREE_SUFFIXES)
     search = _searcher(args, pattern)
     total = 0
-    found = failed = False
+    found = False
+    failed = 0      # the highest exit code of a file that could not be searched
 
     def report(error: ManualplanError) -> None:     # and go on with the other files
         nonlocal failed
-        failed = True
+        failed = max(failed, error.exit_code)
         print(error_text(error, "match"), file=sys.stderr)
     for argument in args.treefiles:
         try:
@@ -116,7 +124,7 @@ def run(args: argparse.Namespace) -> int:
     # A total over the files that could be read would look complete: print none.
     if args.count and not failed:
         sys.stdout.write(f"{total}\n")
-    return 2 if failed else 0 if found else 1
+    return failed or (0 if found else 1)
 
 
 def _check_flags(args: argparse.Namespace) -> None:
@@ -149,6 +157,9 @@ def _searcher(args: argparse.Namespace, pattern):
                     hits += 1
                     if not count_only:
                         write(_prefix(args, name, index) + show(tree, 0) + "\n")
+                continue
+            if count_only and not args.once_per_node:
+                hits += pattern.count(tree)     # counted, not enumerated, where it can be
                 continue
             matches = pattern.matches(tree)
             for m in _first_per_node(matches) if args.once_per_node else matches:

@@ -44,7 +44,7 @@ def run(args: argparse.Namespace) -> int:
     from manualplan.api import NoSentencesError
     from manualplan.cli.progress import Progress
     from manualplan.cli.shared import parser_options
-    from manualplan.errors import position_of
+    from manualplan.errors import position_of, printable
     from manualplan.io import read_input
     from manualplan.parse import ParseCache, get_parser, parse_document
     from manualplan.text import pretokenized, segment
@@ -69,7 +69,7 @@ def run(args: argparse.Namespace) -> int:
 
     out = sys.stdout
     if args.format == "pretty" and doc.title:
-        out.write(f"# title: {doc.title}\n")
+        out.write(printable(f"# title: {doc.title}\n"))
     for n, item in enumerate(parsed):
         for message in item.warnings:
             where = position_of(doc.text, item.sentence.span[0], doc.source)
@@ -79,7 +79,7 @@ def run(args: argparse.Namespace) -> int:
         elif args.format == "pretty":
             if n:
                 out.write("\n")
-            out.write(f"# {_heading(item.sentence)}\n{item.tree.pretty()}\n")
+            out.write(printable(f"# {_heading(item.sentence)}\n{item.tree.pretty()}\n"))
         else:
             out.write(json.dumps(sentence_json(doc, item, parser), ensure_ascii=False) + "\n")
     return 1 if any(item.fallback for item in parsed) else 0

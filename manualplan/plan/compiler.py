@@ -217,6 +217,9 @@ class _PlanBuilder:
         self.infos: list[SentenceInfo] = []
         self.discourse = _Discourse()
         self.held = _Held()
+        # A sentence's own steps so far, for their ids (a count, not a scan of all steps:
+        # a long manual would be quadratic).
+        self.numbered: dict[int, int] = {}
         self._phrases: dict[tuple, tuple[NounPhrase, ...]] = {}
 
     def phrases(self, span) -> tuple[NounPhrase, ...]:
@@ -409,7 +412,7 @@ class _PlanBuilder:
             return
         if draft.contrast is not None:
             self.constraints.append(draft.to_constraint(draft.contrast))
-        number = sum(1 for s in self.steps if s.sentence == sent.index and not s.implied) + 1
+        number = self.numbered[sent.index] = self.numbered.get(sent.index, 0) + 1
         step = draft.to_step(f"{sent.index}.{number}")
         if step.kind in NEEDS_HELD and step.object is not None and not self.held.has(step.object):
             self.steps.append(Step(id=f"{step.id}-pick", sentence=sent.index, action="pick up",

@@ -62,7 +62,7 @@ def test_a_str_that_names_a_file_is_not_read_and_the_error_says_how(tmp_path, mo
 
 
 @pytest.mark.parametrize("manual, error, message", [
-    (b"Press the \xe9 key.", manualplan.ManualplanError, "<bytes>: not valid UTF-8"),
+    (b"Press the \xe9 key.", manualplan.ManualplanError, "<bytes>:1:11: error: not valid UTF-8 (byte 0xe9)"),
     (b"Press\x00 it.", manualplan.ManualplanError, "<bytes>: looks like a binary file"),
     ("", manualplan.NoSentencesError, "no sentences in <string>: the text is empty"),
     (Path("no/such/manual.txt"), manualplan.ManualplanError, "no/such/manual.txt: no such file"),

@@ -94,7 +94,7 @@ def test_simulate_reads_a_plan_or_a_manual_from_stdin(stdin, capsys):
 @pytest.mark.parametrize("data, message", [
     (b"", "no sentences in <stdin>: the input is empty"),
     (b"Press the key.\x00\x01", "<stdin>: looks like a binary file"),
-    (b"Press the \xe9 key.", "<stdin>: not valid UTF-8 (byte 0xe9 at offset 10)"),
+    (b"Press the \xe9 key.", "<stdin>:1:11: error: not valid UTF-8 (byte 0xe9)"),
     (b"Dispensing water\n", "no sentences in <stdin>: its only line, 'Dispensing water', "
                             "reads as a title")])
 def test_bad_manual_on_stdin_is_a_clear_error(command, data, message, stdin, capsys):
