@@ -36,8 +36,8 @@ Manual = Union[str, bytes, os.PathLike]
 
 
 class NoSentencesError(ManualplanError):
-    """The manual holds no sentence to parse or compile: it is empty, or its one line reads
-    as a title. `source` names it."""
+    """The manual holds no sentence to parse or compile: it is empty, or its lines read as a
+    title and headings. `source` names it."""
 
     def __init__(self, source: str, title: str | None, text: str):
         self.source = source
@@ -46,6 +46,14 @@ class NoSentencesError(ManualplanError):
 
 def no_sentences_message(source: str, title: str | None, text: str) -> str:
     """Why a manual gave no sentences (parse, compile and the API say the same)."""
+    from manualplan.text import segment
+
+    headings = [h.text for h in segment(text, source).headings]
+    if headings:
+        named = ", ".join(repr(h) for h in ([title] if title else []) + headings[:3])
+        more = f" and {len(headings) - 3} more" if len(headings) > 3 else ""
+        return (f"no sentences in {source}: every line reads as a title or a heading ({named}"
+                f"{more}); end a line with '.' to parse it as a sentence")
     if title:
         hint = ""
         if source == "<string>" and Path(title).is_file():

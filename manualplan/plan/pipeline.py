@@ -60,7 +60,7 @@ def compile_text(text: str, source: str, *, rules, parser, cache=None,
             index=sentence.index, text=sentence.text, span=sentence.span,
             token_spans=tuple(t.span for t in sentence.tokens), tree=item.tree,
             pruned=result.pruned, records=result.records, warnings=tuple(item.warnings),
-            label=sentence.label))
+            label=sentence.label, label_span=sentence.label_span))
         traces.append(SentenceTrace(sentence.index, sentence.text, item.tree, result.pruned,
                                     tuple(result.fired), tuple(result.records)))
     plan = compile_plan(inputs, lexicon, source=source, title=document.title,

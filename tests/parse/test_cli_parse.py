@@ -152,9 +152,10 @@ def test_long_sentence_warns(echo, capsys, tmp_path):
 
 
 def test_untaggable_characters_warn(echo, capsys, tmp_path):
-    path = write(tmp_path, "Press the \ue000 key.")
+    # A control character (a private-use glyph is debris the text stage drops before parsing).
+    path = write(tmp_path, "Press the \x07 key.")
     code, _, err = run([path], capsys)
-    assert code == 1 and "U+E000" in err and "no tag set covers" in err
+    assert code == 1 and "U+0007" in err and "no tag set covers" in err
 
 
 def test_odd_unicode_is_parsed_normally(echo, capsys, tmp_path):
@@ -200,3 +201,12 @@ def test_real_pcfg_end_to_end(pcfg, capsys):
     trees = read_trees(out)
     assert len(trees) == 2 and all(t.label == "ROOT" for t in trees)
     assert ("Press", "VB") in trees[0].tagged_words()
+
+
+def test_json_output_carries_a_sentences_label_and_where_it_is_written(echo, capsys, tmp_path):
+    path = write(tmp_path, "Kettle\n\nCAUTION: Never open the lid while it boils.\n")
+    code, out, _ = run([path, "--format", "json"], capsys)
+    (line,) = [json.loads(line) for line in out.splitlines()]
+    text = (tmp_path / "manual.txt").read_text(encoding="utf-8")
+    assert line["label"] == "CAUTION" and text[slice(*line["label_span"])] == "CAUTION"
+    assert line["text"] == "Never open the lid while it boils."
