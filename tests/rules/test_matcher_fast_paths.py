@@ -3,7 +3,9 @@
 - `NodeSpan.ptb` written lazily equals the eager value, and the span compares, hashes and
   pickles as a plain NodeSpan;
 - a Tregex pattern's label pre-check (skip trees lacking a label the pattern needs) never
-  changes a match: compared with the pre-check switched off, on real trees.
+  changes a match: compared with the pre-check switched off, on real trees;
+- a `PatternScreen` (the same pre-check for many patterns at once) rules out only patterns
+  that match nothing, and the rule engine that uses it gives what it gives without it.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ import pickle
 import pytest
 
 from manualplan.rules.tregex import compile_pattern
+from manualplan.rules.tregex.screen import PatternScreen
 from manualplan.rules.rulefiles.records import NodeSpan, node_span
 from manualplan.trees.tree import Tree
 
@@ -71,3 +74,44 @@ def test_label_precheck_rules_out_a_missing_word():
 def test_pattern_that_needs_no_label_has_no_precheck():
     assert compile_pattern("__ !< __")._possible is None
     assert compile_pattern("_ROOT_")._possible is None
+
+
+EXTRA_PATTERNS = ("NP < NN", "@NP < /^(?i:the)$/", "!NP < DT", "X < Y | VP < NP=o", "__ !< __",
+                  "_ROOT_", "VP < /^VB/=v ?< PRT=p", "NP <... { DT ; NN }", "S !<< PRT")
+
+
+def test_screen_rules_out_only_patterns_that_match_nothing(shipped_rules, sample_trees):
+    trees = list(sample_trees)
+    trees += [r.pruned for r in map(shipped_rules.run, trees) if r.pruned is not None]
+    patterns = [r.pattern for r in shipped_rules.rules] + [compile_pattern(p) for p in EXTRA_PATTERNS]
+    screen = PatternScreen(patterns)
+    ruled_out = admitted = 0
+    for tree in trees:
+        passed = screen.passed(tree)
+        for index, pattern in enumerate(patterns):
+            if screen.may_match(index, passed):
+                admitted += 1
+                assert (list(pattern.matches(tree, screened=True)) == list(pattern.matches(tree))
+                        and pattern.first_match(tree, screened=True) == pattern.first_match(tree))
+            else:
+                ruled_out += 1
+                assert pattern.first_match(tree) is None, (pattern.text, tree.to_ptb())
+    assert ruled_out > admitted > 0     # it does rule most patterns out, as on real parses
+
+
+def test_screen_reads_each_alternative_and_the_roots_label():
+    screen = PatternScreen([compile_pattern(p) for p in ("PRT", "VP < PRT | NP < NN", "__ < __")])
+    press = Tree.from_ptb("(ROOT (S (VP (VB Press) (NP (DT the) (NN key)))))")
+    lift = Tree.from_ptb("(ROOT (S (VP (VB Lift) (PRT (RP up)))))")
+    assert [screen.may_match(i, screen.passed(press)) for i in range(3)] == [False, True, True]
+    assert [screen.may_match(i, screen.passed(lift)) for i in range(3)] == [True, True, True]
+    assert screen.passed(Tree.from_ptb("(X y)")) == 0
+
+
+def test_rule_engine_gives_what_it_gives_unscreened(shipped_rules, sample_trees, monkeypatch):
+    trees = [Tree(t.to_nested()) for t in sample_trees]
+    screened = [shipped_rules.run(t) for t in trees]
+    monkeypatch.setattr(shipped_rules._screen, "may_match", lambda index, passed: True)
+    unscreened = [shipped_rules.run(Tree(t.to_nested())) for t in trees]
+    assert screened == unscreened
+    assert sum(len(r.records) for r in screened) > 100      # the rules did find things

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import difflib
 import functools
+import itertools
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -28,6 +29,7 @@ from manualplan.rules.rulefiles.specs import ExampleSpec, RuleFiles, RuleSpec, r
 from manualplan.rules.syntax import Snippet
 from manualplan.rules.tregex import Pattern, compile_pattern
 from manualplan.rules.tregex import ast as pattern_ast
+from manualplan.rules.tregex.screen import PatternScreen
 from manualplan.rules.tsurgeon import Surgery, compile_surgery, parse_operations
 from manualplan.trees.ptb import read_trees
 from manualplan.trees.tree import Tree
@@ -98,6 +100,10 @@ class RuleSet:
 
     def __init__(self, stages: tuple[Stage, ...]):
         self.stages = stages
+        self._screen = PatternScreen([r.pattern for s in stages for r in s.rules])
+        # Per stage, its rules with their place in the screen.
+        places = itertools.count()
+        self._numbered = tuple(tuple((rule, next(places)) for rule in s.rules) for s in stages)
 
     @property
     def rules(self) -> tuple[Rule, ...]:
@@ -112,28 +118,41 @@ class RuleSet:
         """All stages on `tree`. `trace=False` leaves `fired` and `skipped` empty, which
         makes surgery about twice as fast (a pipeline that shows no trace can use it)."""
         fired: list[Firing] | None = [] if trace else None
-        current: Tree | None = tree
-        positions = tuple(range(len(tree.leaf_nodes)))
-        for stage in self.stages:
-            if stage.kind != "surgery":
-                continue
-            for rule in stage.rules:
-                if current is None:
-                    break
-                if not rule.pattern.may_match(current):
-                    continue        # most rules, on most trees: skip the surgery machinery
-                current, positions = _apply_surgery(stage.name, rule, current, positions,
-                                                    fired)
+        current, positions = self._run_surgery(tree, fired)
         keyed: list[tuple[tuple[int, int, int, int], Record]] = []
         skipped: list[Skip] = []
         if current is not None:
+            screen, passed = self._screen, self._screen.passed(current)
             spans: dict[int, NodeSpan] = {}
-            for stage in self.stages:
+            for stage, numbered in zip(self.stages, self._numbered):
                 if stage.kind == "emit":
-                    _run_emit_stage(stage, current, positions, spans, keyed, fired, skipped)
+                    candidates = [rule for rule, index in numbered
+                                  if screen.may_match(index, passed)]
+                    _run_emit_stage(stage.name, candidates, current, positions, spans, keyed,
+                                    fired, skipped)
         keyed.sort(key=lambda kr: kr[0])
         return RuleResult(tree, current, tuple(r for _, r in keyed), tuple(fired or ()),
                           tuple(skipped) if trace else ())
+
+    def _run_surgery(self, tree: Tree, fired: list[Firing] | None
+                     ) -> tuple[Tree | None, tuple[int, ...]]:
+        """Every surgery stage on `tree`: the tree they leave (None: all pruned away) and
+        each of its words' positions in `tree`."""
+        screen = self._screen
+        current, passed = tree, screen.passed(tree)
+        positions = tuple(range(len(tree.leaf_nodes)))
+        for stage, numbered in zip(self.stages, self._numbered):
+            if stage.kind != "surgery":
+                continue
+            for rule, index in numbered:
+                if not screen.may_match(index, passed):
+                    continue        # most rules, on most trees: skip the surgery machinery
+                after, positions = _apply_surgery(stage.name, rule, current, positions, fired)
+                if after is None:
+                    return None, positions
+                if after is not current:
+                    current, passed = after, screen.passed(after)
+        return current, positions
 
     # -- examples -----------------------------------------------------------------------
     def examples(self) -> Iterator[tuple[Rule, Example]]:
@@ -162,8 +181,9 @@ class RuleSet:
         else:
             positions = tuple(range(len(example.tree.leaf_nodes)))
             keyed: list[tuple[tuple[int, int, int, int], Record]] = []
-            stage = Stage(rule.spec.stage, "emit", (rule,))
-            _run_emit_stage(stage, example.tree, positions, {}, keyed, [], [])
+            candidates = [rule] if rule.pattern.may_match(example.tree) else []
+            _run_emit_stage(rule.spec.stage, candidates, example.tree, positions, {}, keyed,
+                            [], [])
             keyed.sort(key=lambda kr: kr[0])
             want = "\n".join(_expected_lines(rule.spec, example.spec))
             got = "\n".join(_actual_line(rule.spec, example.spec, r) for _, r in keyed)
@@ -178,7 +198,8 @@ class RuleSet:
 
 def _apply_surgery(stage: str, rule: Rule, current: Tree, positions: tuple[int, ...],
                    fired: list[Firing] | None) -> tuple[Tree | None, tuple[int, ...]]:
-    """Apply one surgery rule; also carry each word's input position through its edits."""
+    """Apply one surgery rule, on a tree screened for its pattern's labels; also carry each
+    word's input position through its edits."""
     state = {"positions": positions}
 
     def on_apply(before: Tree, match, after: Tree | None) -> None:
@@ -195,7 +216,7 @@ def _apply_surgery(stage: str, rule: Rule, current: Tree, positions: tuple[int, 
             fired.append(Firing(stage, rule.id, span, before.to_ptb(region),
                                 after.to_ptb(region)))
 
-    result = rule.surgery.apply(current, on_apply)
+    result = rule.surgery.apply(current, on_apply, screened=True)
     return result.tree, state["positions"]
 
 
@@ -230,10 +251,11 @@ def _changed_region(before: Tree, after: Tree, node: int) -> int:
 
 # -- emit ---------------------------------------------------------------------------------
 
-def _run_emit_stage(stage: Stage, tree: Tree, positions: tuple[int, ...],
+def _run_emit_stage(stage: str, rules: Iterable[Rule], tree: Tree, positions: tuple[int, ...],
                     spans: dict[int, NodeSpan],
                     keyed: list[tuple[tuple[int, int, int, int], Record]],
                     fired: list[Firing] | None, skipped: list[Skip]) -> None:
+    """The records of emit stage `stage`'s `rules` (those that may match `tree`, in order)."""
     def span_of(node: int) -> NodeSpan:
         span = spans.get(node)
         if span is None:
@@ -241,18 +263,16 @@ def _run_emit_stage(stage: Stage, tree: Tree, positions: tuple[int, ...],
         return span
 
     claimed: dict[int, str] = {}
-    for rule in stage.rules:
-        if not rule.pattern.may_match(tree):
-            continue
+    for rule in rules:
         claim_names = rule.claim_names
         claims_now: dict[int, str] = {}
         seen: set[tuple] = set()
-        for sequence, match in enumerate(rule.pattern.matches(tree)):
+        for sequence, match in enumerate(rule.pattern.matches(tree, screened=True)):
             names = match.names
             claim_nodes = [names[n] for n in claim_names if n in names]
             blocked = next((n for n in claim_nodes if n in claimed), None)
             if blocked is not None:
-                skipped.append(Skip(stage.name, rule.id, span_of(match.node),
+                skipped.append(Skip(stage, rule.id, span_of(match.node),
                                     f"{span_of(blocked).describe()} is claimed by "
                                     f"{claimed[blocked]}"))
                 continue
@@ -277,11 +297,11 @@ def _run_emit_stage(stage: Stage, tree: Tree, positions: tuple[int, ...],
                             "the pattern", f"`{f.name}={f.node}?` to allow an unbound node")
                 anchor = span_of(match.node)
                 # `fields` is ours alone: wrap it rather than have Record copy it.
-                record = Record(emit.type, rule.id, stage.name, anchor,
+                record = Record(emit.type, rule.id, stage, anchor,
                                 MappingProxyType(fields))
                 keyed.append(((anchor.first_leaf, rule.order, sequence, emit_index), record))
                 if fired is not None:
-                    fired.append(Firing(stage.name, rule.id, anchor, anchor.ptb,
+                    fired.append(Firing(stage, rule.id, anchor, anchor.ptb,
                                         record.describe(), record))
             for n in claim_nodes:
                 claims_now.setdefault(n, rule.id)

@@ -594,6 +594,18 @@ def _required_labels(node: NodePattern) -> list[tuple]:
     return sorted(unique, key=lambda key: key[0].kind != "exact" or key[1] or key[2])
 
 
+def _label_needs(alternatives: tuple[NodePattern, ...]) -> tuple[tuple[_LabelTable, ...], ...] | None:
+    """Per alternative, the label tables some node of a tree must pass for it to match there
+    (its root's own label included); None when an alternative needs no label at all."""
+    needs = []
+    for alternative in alternatives:
+        required = _required_labels(alternative)
+        if not required:
+            return None
+        needs.append(tuple(_label_test(*key) for key in required))
+    return tuple(needs)
+
+
 def _possibility_check(alternatives: tuple[NodePattern, ...]):
     """A quick test that is False on trees where the pattern surely cannot match (a label
     it needs is missing), or None when it can rule nothing out. Most patterns match
@@ -650,6 +662,8 @@ class Pattern:
         self._root_count = (self._alternatives[0].count_given_label
                             if len(self._alternatives) == 1 and self._roots is not None else None)
         self._possible = _possibility_check(ast.alternatives)
+        # What `PatternScreen` reads to screen many patterns at once.
+        self.label_needs = _label_needs(ast.alternatives)
         descriptions = [d for a in ast.alternatives for d in iter_descriptions(a)]
         self.names: frozenset[str] = frozenset(d.name for d in descriptions if d.name)
         self.variables: frozenset[str] = frozenset(
@@ -668,10 +682,12 @@ class Pattern:
         there: a cheap test a caller running many patterns can make before searching."""
         return self._possible is None or self._possible(tree)
 
-    def matches(self, tree: Tree) -> Iterator[Match]:
+    def matches(self, tree: Tree, *, screened: bool = False) -> Iterator[Match]:
         """Every match in `tree`, in Tregex's order and multiplicity; a LimitError once they
-        pass `max_matches` (a pattern such as `NP < __ < __ < __ …` has exponentially many)."""
-        if self._possible is not None and not self._possible(tree):
+        pass `max_matches` (a pattern such as `NP < __ < __ < __ …` has exponentially many).
+        `screened`: the caller has found that `tree` has the labels the pattern needs
+        (`may_match`, a `PatternScreen`), so that is not tested again."""
+        if not screened and self._possible is not None and not self._possible(tree):
             return
         alts = self._plan
         names: Names = {}
@@ -709,9 +725,10 @@ class Pattern:
             f"{self.source}: the pattern {self.text!r} matches one tree more often than "
             "allowed", self.max_matches)
 
-    def first_match(self, tree: Tree) -> Match | None:
-        """The first of `matches(tree)`, found without counting the ways that follow it."""
-        if self._possible is not None and not self._possible(tree):
+    def first_match(self, tree: Tree, *, screened: bool = False) -> Match | None:
+        """The first of `matches(tree)`, found without counting the ways that follow it;
+        `screened` as for `matches`."""
+        if not screened and self._possible is not None and not self._possible(tree):
             return None
         names: Names = {}
         vars_: Vars = {}

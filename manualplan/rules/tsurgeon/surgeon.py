@@ -63,9 +63,12 @@ class Surgery:
         read once per application)."""
         return _uses_coindex(self.operations)
 
-    def apply(self, tree: Tree, on_apply: OnApply | None = None) -> SurgeryResult:
-        """Apply until the pattern no longer matches; `on_apply(before, match, after)` per step."""
-        match = self.pattern.first_match(tree)
+    def apply(self, tree: Tree, on_apply: OnApply | None = None, *,
+              screened: bool = False) -> SurgeryResult:
+        """Apply until the pattern no longer matches; `on_apply(before, match, after)` per step.
+        `screened`: the caller has found that `tree` has the labels the pattern needs
+        (`Pattern.may_match`), so that is not tested again on it."""
+        match = self.pattern.first_match(tree, screened=screened)
         if match is None:
             return SurgeryResult(tree, 0)
         limit = self.max_applications or max(1000, 10 * len(tree))
