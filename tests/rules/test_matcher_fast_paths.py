@@ -4,6 +4,8 @@
   pickles as a plain NodeSpan;
 - a Tregex pattern's label pre-check (skip trees lacking a label the pattern needs) never
   changes a match: compared with the pre-check switched off, on real trees;
+- a pattern `__ > L` tried only at the children of L nodes finds what it finds tried at
+  every node;
 - a `PatternScreen` (the same pre-check for many patterns at once) rules out only patterns
   that match nothing, and the rule engine that uses it gives what it gives without it.
 """
@@ -115,3 +117,19 @@ def test_rule_engine_gives_what_it_gives_unscreened(shipped_rules, sample_trees,
     unscreened = [shipped_rules.run(Tree(t.to_nested())) for t in trees]
     assert screened == unscreened
     assert sum(len(r.records) for r in screened) > 100      # the rules did find things
+
+
+@pytest.mark.parametrize("text", ["__=clause > ROOT !<< VB|VBP|MD", "__ > NP|VP", "__ > (S < NP)",
+                                  "__ > (VP > S)", "__=x > NP=p !< DT"])
+def test_roots_under_a_parent_label_are_all_the_roots(text, sample_trees):
+    pattern = compile_pattern(text)
+    assert pattern._roots is not None
+    narrowed = [_matches(pattern, tree) for tree in sample_trees]
+    pattern._roots = None                                   # every node tried
+    assert narrowed == [_matches(pattern, tree) for tree in sample_trees]
+    assert any(ms for ms, _, _ in narrowed)
+
+
+def test_parent_label_under_negation_or_alternatives_tries_every_node():
+    for text in ("__ !> ROOT", "__ ?> ROOT", "__ [> NP | > VP]", "__ > ROOT | NP", "__ > @NP"):
+        assert compile_pattern(text)._roots is None, text

@@ -528,17 +528,48 @@ def _compile_sequence(nodes_of: rel.Candidates, children: list[_Compiled]) -> _C
 
 # -- whole patterns ---------------------------------------------------------------------
 
+def _parent_labels(node: NodePattern) -> tuple[str, ...] | None:
+    """The labels one of which `node`'s parent must have, from a `> NP` (`> NP|VP`, `> (S <
+    NP)`) every match of it needs (not under `!`, `?` or `|`); None without one."""
+    conditions = [node.condition] if node.condition is not None else []
+    while conditions:
+        c = conditions.pop()
+        if isinstance(c, And):
+            conditions.extend(c.parts)
+        elif (isinstance(c, RelatedTo) and c.relation.op == ">" and c.relation.index is None
+              and c.relation.chain is None):
+            d = c.target.description
+            if (d.label is not None and d.label.kind == "exact" and not d.negated
+                    and not d.basic_category):
+                return d.label.alternatives
+    return None
+
+
+def _children_of_labels(labels: tuple[str, ...]):
+    """The match roots of a `__ > L` pattern: the children of the nodes labelled L, in
+    preorder."""
+    def nodes(t: Tree):
+        index = t.label_index()
+        children = t.children
+        return sorted(k for lab in labels for p in index.get(lab, ()) for k in children[p])
+    return nodes
+
+
 def _root_candidates(alternatives: tuple[NodePattern, ...]):
     """A function giving the nodes worth trying as match roots (preorder), or None for all.
     Exact labels are looked up in the tree's label index; other label tests go through one
-    table lookup per node."""
+    table lookup per node; a lone `__` root that must be the child of an `L` (`__ > L`) is
+    tried at the children of the nodes labelled L."""
     exact: set[str] = set()
     tables: list[_LabelTable] = []
     root = False
     for alt in alternatives:
         d = alt.description
         if d.label is None or (d.label.kind == "any" and not d.negated):
-            return None
+            parents = _parent_labels(alt) if d.label is not None else None
+            if parents is None or len(alternatives) > 1:
+                return None
+            return _children_of_labels(tuple(sorted(set(parents))))
         if d.label.kind == "root":
             if d.negated:
                 return None
