@@ -330,23 +330,18 @@ a chunk tree's (word, tag) leaves must become (tag word) subtrees first
 
     def to_ptb(self, i: int = 0) -> str:
         """One-line Penn Treebank brackets: `(NP (DT the) (NN cup))`."""
-        # One pass over the preorder range: a phrase opens as "(LABEL", a word is its
-        # text, and a phrase closes right after the last node it dominates.
-        names = self.memo(_PTB_NAMES, _ptb_names)
-        children, end = self.children, self.end
-        pieces: list[str] = []
-        open_ends: list[int] = []
-        for n in range(i, end[i]):
-            while open_ends and open_ends[-1] == n:
-                open_ends.pop()
-                pieces[-1] += ")"
-            if children[n]:
-                pieces.append("(" + names[n])
-                open_ends.append(end[n])
-            else:
-                pieces.append(names[n])
-        pieces[-1] += ")" * len(open_ends)
-        return " ".join(pieces)
+        # Each node's piece of the whole tree's brackets is made once per tree: a phrase is
+        # "(LABEL", a word its text and the ")" of every phrase it is the last word of.
+        pieces = self.memo(_PTB_PIECES, _ptb_pieces)
+        end = self.end[i]
+        if i == 0:
+            return " ".join(pieces)
+        if end == i + 1:                # a word
+            return _escape(self.labels[i])
+        # Inside a subtree, only its last word's piece closes more than the subtree has.
+        last = end - 1
+        closing = self.depth[last] - self.depth[i]
+        return " ".join(pieces[i:last]) + " " + _escape(self.labels[last]) + ")" * closing
 
     def pretty(self, i: int = 0, indent: str = "  ") -> str:
         """Indented brackets, one phrase per line, preterminals kept on one line.
@@ -389,7 +384,7 @@ a chunk tree's (word, tag) leaves must become (tag word) subtrees first
 # The deepest indentation `Tree.pretty` writes.
 PRETTY_MAX_INDENT = 100
 
-_PTB_NAMES = "ptb-names"
+_PTB_PIECES = "ptb-pieces"
 
 
 def _not_a_tree(tree, bad) -> TypeError:
@@ -410,8 +405,16 @@ def _not_a_tree(tree, bad) -> TypeError:
     return TypeError(f"{where} is a {type(bad).__name__}, not a subtree or a word (str){hint}")
 
 
-def _ptb_names(tree: Tree) -> tuple[str, ...]:
-    return tuple(map(_escape, tree.labels))
+def _ptb_pieces(tree: Tree) -> list[str]:
+    """Per node of `tree`, its piece of `tree.to_ptb()`: "(LABEL" for a phrase; for a word,
+    its text and a ")" for every phrase that ends with it."""
+    labels, children, end = tree.labels, tree.children, tree.end
+    closing = [0] * len(labels)
+    for n in range(len(labels)):
+        if children[n]:
+            closing[end[n] - 1] += 1
+    return [("(" + _escape(labels[n])) if children[n] else _escape(labels[n]) + ")" * closing[n]
+            for n in range(len(labels))]
 
 
 def _escape(label: str) -> str:

@@ -1,5 +1,6 @@
 """`Tree.from_preorder`, the fast constructor the surgeon uses, builds exactly what
-`Tree(nested)` builds, and deep trees need no recursion."""
+`Tree(nested)` builds, and deep trees need no recursion; `to_ptb` of a subtree, cut from the
+whole tree's brackets, is the brackets of that subtree made a tree of its own."""
 
 from __future__ import annotations
 
@@ -22,6 +23,19 @@ def test_from_preorder_builds_the_same_tree_as_nested(sample_trees):
             assert getattr(rebuilt, name) == getattr(tree, name), (name, tree.to_ptb())
         assert rebuilt == tree and hash(rebuilt) == hash(tree)
         assert rebuilt.to_ptb() == tree.to_ptb()
+
+
+ODD_TREES = [Tree(("A", ["a b", ("B (x)", ["c)"]), ("C", [])])), Tree("word"),
+             Tree.from_ptb("(A (B) (C (D)))"), Tree.from_ptb("(X (Y (Z w)))")]
+
+
+def test_subtree_brackets_are_the_subtrees_own(sample_trees):
+    for tree in list(sample_trees) + ODD_TREES:
+        for node in range(len(tree)):
+            alone = Tree(tree.to_nested(node))        # no brackets shared with `tree`
+            assert tree.to_ptb(node) == alone.to_ptb(), (tree.to_ptb(), node)
+    assert ODD_TREES[0].to_ptb() == "(A a_b (B_-LRB-x-RRB- c-RRB-) C)"
+    assert ODD_TREES[0].to_ptb(2) == "(B_-LRB-x-RRB- c-RRB-)"
 
 
 def test_deep_tree_needs_no_recursion():
