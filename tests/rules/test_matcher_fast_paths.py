@@ -87,33 +87,36 @@ def test_screen_rules_out_only_patterns_that_match_nothing(shipped_rules, sample
     trees += [r.pruned for r in map(shipped_rules.run, trees) if r.pruned is not None]
     patterns = [r.pattern for r in shipped_rules.rules] + [compile_pattern(p) for p in EXTRA_PATTERNS]
     screen = PatternScreen(patterns)
-    ruled_out = admitted = 0
+    ruled_out = tried = 0
     for tree in trees:
-        passed = screen.passed(tree)
+        admitted = screen.admitted(screen.passed(tree), range(len(patterns)))
         for index, pattern in enumerate(patterns):
-            if screen.may_match(index, passed):
-                admitted += 1
+            if index in admitted:
+                tried += 1
                 assert (list(pattern.matches(tree, screened=True)) == list(pattern.matches(tree))
                         and pattern.first_match(tree, screened=True) == pattern.first_match(tree))
             else:
                 ruled_out += 1
                 assert pattern.first_match(tree) is None, (pattern.text, tree.to_ptb())
-    assert ruled_out > admitted > 0     # it does rule most patterns out, as on real parses
+    assert ruled_out > tried > 0     # it does rule most patterns out, as on real parses
 
 
 def test_screen_reads_each_alternative_and_the_roots_label():
-    screen = PatternScreen([compile_pattern(p) for p in ("PRT", "VP < PRT | NP < NN", "__ < __")])
+    texts = ("PRT", "VP < PRT | NP < NN", "__ < __", "VP < PRT | VP < NN", "S < PRT")
+    screen = PatternScreen([compile_pattern(p) for p in texts])
     press = Tree.from_ptb("(ROOT (S (VP (VB Press) (NP (DT the) (NN key)))))")
     lift = Tree.from_ptb("(ROOT (S (VP (VB Lift) (PRT (RP up)))))")
-    assert [screen.may_match(i, screen.passed(press)) for i in range(3)] == [False, True, True]
-    assert [screen.may_match(i, screen.passed(lift)) for i in range(3)] == [True, True, True]
+    assert screen.admitted(screen.passed(press), range(5)) == [1, 2, 3]
+    assert screen.admitted(screen.passed(lift), range(5)) == [0, 1, 2, 3, 4]
+    assert screen.admitted(screen.passed(lift), [4, 0]) == [4, 0]
     assert screen.passed(Tree.from_ptb("(X y)")) == 0
+    assert screen.admitted(0, range(5)) == [2]
 
 
 def test_rule_engine_gives_what_it_gives_unscreened(shipped_rules, sample_trees, monkeypatch):
     trees = [Tree(t.to_nested()) for t in sample_trees]
     screened = [shipped_rules.run(t) for t in trees]
-    monkeypatch.setattr(shipped_rules._screen, "may_match", lambda index, passed: True)
+    monkeypatch.setattr(shipped_rules._screen, "admitted", lambda passed, places: list(places))
     unscreened = [shipped_rules.run(Tree(t.to_nested())) for t in trees]
     assert screened == unscreened
     assert sum(len(r.records) for r in screened) > 100      # the rules did find things

@@ -100,15 +100,16 @@ class RuleSet:
 
     def __init__(self, stages: tuple[Stage, ...]):
         self.stages = stages
-        self._screen = PatternScreen([r.pattern for s in stages for r in s.rules])
-        # Per stage, its rules with their place in the screen.
-        places = itertools.count()
-        self._numbered = tuple(tuple((rule, next(places)) for rule in s.rules) for s in stages)
+        self._all = tuple(r for s in stages for r in s.rules)
+        self._screen = PatternScreen([r.pattern for r in self._all])
+        # Per stage, the places of its rules in `_all` (and in the screen).
+        starts = list(itertools.accumulate((len(s.rules) for s in stages), initial=0))
+        self._places = tuple(range(a, b) for a, b in zip(starts, starts[1:]))
 
     @property
     def rules(self) -> tuple[Rule, ...]:
         """Every rule, stage by stage."""
-        return tuple(r for s in self.stages for r in s.rules)
+        return self._all
 
     def __repr__(self) -> str:
         return f"<RuleSet {len(self.rules)} rules in {len(self.stages)} stages>"
@@ -122,12 +123,11 @@ class RuleSet:
         keyed: list[tuple[tuple[int, int, int, int], Record]] = []
         skipped: list[Skip] = []
         if current is not None:
-            screen, passed = self._screen, self._screen.passed(current)
+            screen, passed, rules = self._screen, self._screen.passed(current), self._all
             spans: dict[int, NodeSpan] = {}
-            for stage, numbered in zip(self.stages, self._numbered):
+            for stage, places in zip(self.stages, self._places):
                 if stage.kind == "emit":
-                    candidates = [rule for rule, index in numbered
-                                  if screen.may_match(index, passed)]
+                    candidates = [rules[i] for i in screen.admitted(passed, places)]
                     _run_emit_stage(stage.name, candidates, current, positions, spans, keyed,
                                     fired, skipped)
         keyed.sort(key=lambda kr: kr[0])
@@ -138,20 +138,25 @@ class RuleSet:
                      ) -> tuple[Tree | None, tuple[int, ...]]:
         """Every surgery stage on `tree`: the tree they leave (None: all pruned away) and
         each of its words' positions in `tree`."""
-        screen = self._screen
+        screen, rules = self._screen, self._all
         current, passed = tree, screen.passed(tree)
         positions = tuple(range(len(tree.leaf_nodes)))
-        for stage, numbered in zip(self.stages, self._numbered):
+        for stage, places in zip(self.stages, self._places):
             if stage.kind != "surgery":
                 continue
-            for rule, index in numbered:
-                if not screen.may_match(index, passed):
-                    continue        # most rules, on most trees: skip the surgery machinery
-                after, positions = _apply_surgery(stage.name, rule, current, positions, fired)
+            # Most rules, on most trees, are screened out: no surgery machinery runs for them.
+            pending = screen.admitted(passed, places)
+            k = 0
+            while k < len(pending):
+                i = pending[k]
+                k += 1
+                after, positions = _apply_surgery(stage.name, rules[i], current, positions,
+                                                  fired)
                 if after is None:
                     return None, positions
-                if after is not current:
+                if after is not current:     # the rules after it are screened on the new tree
                     current, passed = after, screen.passed(after)
+                    pending, k = screen.admitted(passed, range(i + 1, places.stop)), 0
         return current, positions
 
     # -- examples -----------------------------------------------------------------------

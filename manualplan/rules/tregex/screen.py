@@ -10,7 +10,9 @@ pattern may match where one of its alternatives has all its bits in that mask.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import functools
+import operator
+from collections.abc import Iterable, Sequence
 
 from manualplan.rules.tregex.matcher import _CACHE_LIMIT, Pattern
 from manualplan.trees.tree import Tree
@@ -45,13 +47,11 @@ class PatternScreen:
     def __init__(self, patterns: Sequence[Pattern]):
         bit_of: dict[object, int] = {}      # a label table's token -> its bit
         tables: list = []
-        needs: list[tuple[int, ...] | None] = []
-        for pattern in patterns:
-            if pattern.label_needs is None:
-                needs.append(None)
-                continue
+        common: list[int] = []              # per pattern, the bits all its alternatives need
+        alternatives: dict[int, tuple[int, ...]] = {}   # each alternative's, where several
+        for index, pattern in enumerate(patterns):
             masks = []
-            for alternative in pattern.label_needs:
+            for alternative in pattern.label_needs or ():
                 mask = 0
                 for table in alternative:
                     bit = bit_of.get(table.token)
@@ -60,8 +60,12 @@ class PatternScreen:
                         tables.append(table)
                     mask |= 1 << bit
                 masks.append(mask)
-            needs.append(tuple(masks))
-        self._needs = tuple(needs)
+            shared = functools.reduce(operator.and_, masks) if masks else 0
+            common.append(shared)
+            if any(mask != shared for mask in masks):
+                alternatives[index] = tuple(masks)
+        self._common = tuple(common)
+        self._alternatives = alternatives
         self._bits = _LabelBits(tuple(tables))
         self._token = object()              # this screen's key in a tree's memo
 
@@ -76,13 +80,13 @@ class PatternScreen:
             mask |= bits[label]
         return mask
 
-    def may_match(self, index: int, passed: int) -> bool:
-        """Whether pattern `index` (its place in the sequence the screen was made from) may
-        match a tree whose `passed(tree)` is `passed`."""
-        needs = self._needs[index]
-        if needs is None:
-            return True
-        for need in needs:
-            if need & passed == need:
-                return True
-        return False
+    def admitted(self, passed: int, indexes: Iterable[int]) -> list[int]:
+        """Those of the patterns `indexes` (places in the sequence the screen was made from)
+        that may match a tree whose `passed(tree)` is `passed`, in the order given."""
+        common = self._common
+        found = [i for i in indexes if common[i] & passed == common[i]]
+        if self._alternatives:
+            alternatives = self._alternatives
+            found = [i for i in found if i not in alternatives
+                     or any(mask & passed == mask for mask in alternatives[i])]
+        return found
