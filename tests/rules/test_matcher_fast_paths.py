@@ -79,7 +79,9 @@ def test_pattern_that_needs_no_label_has_no_precheck():
 
 
 EXTRA_PATTERNS = ("NP < NN", "@NP < /^(?i:the)$/", "!NP < DT", "X < Y | VP < NP=o", "__ !< __",
-                  "_ROOT_", "VP < /^VB/=v ?< PRT=p", "NP <... { DT ; NN }", "S !<< PRT")
+                  "_ROOT_", "VP < /^VB/=v ?< PRT=p", "NP <... { DT ; NN }", "S !<< PRT", "VP <2 NP",
+                  "NP <- NN", "NN >, NP", "VP <: VB", "DT >-1 NP", "!NP < DT", "@NP < JJ",
+                  "/^VB/ < /^(?i:press|lift)$/ > VP")
 
 
 def test_screen_rules_out_only_patterns_that_match_nothing(shipped_rules, sample_trees):
@@ -101,16 +103,18 @@ def test_screen_rules_out_only_patterns_that_match_nothing(shipped_rules, sample
     assert ruled_out > tried > 0     # it does rule most patterns out, as on real parses
 
 
-def test_screen_reads_each_alternative_and_the_roots_label():
-    texts = ("PRT", "VP < PRT | NP < NN", "__ < __", "VP < PRT | VP < NN", "S < PRT")
+def test_screen_reads_each_alternative_the_roots_label_and_edges():
+    texts = ("PRT", "VP < PRT | NP < NN", "__ < __", "VP < PRT | VP < NN", "S < PRT",
+             "VP < NN", "NN > NP", "VP <... { VB ; NP }", "/^VB/ < /^(?i:press)$/", "VP !< NN")
     screen = PatternScreen([compile_pattern(p) for p in texts])
     press = Tree.from_ptb("(ROOT (S (VP (VB Press) (NP (DT the) (NN key)))))")
-    lift = Tree.from_ptb("(ROOT (S (VP (VB Lift) (PRT (RP up)))))")
-    assert screen.admitted(screen.passed(press), range(5)) == [1, 2, 3]
-    assert screen.admitted(screen.passed(lift), range(5)) == [0, 1, 2, 3, 4]
-    assert screen.admitted(screen.passed(lift), [4, 0]) == [4, 0]
+    lift = Tree.from_ptb("(ROOT (S (VP (VB Lift) (PRT (RP up)) (NN lid))))")
+    # press has a VP and an NN, but no NN under the VP: patterns 3 and 5 need that edge.
+    assert screen.admitted(screen.passed(press), range(10)) == [1, 2, 6, 7, 8, 9]
+    assert screen.admitted(screen.passed(lift), range(10)) == [0, 1, 2, 3, 5, 9]   # PRT not under S
+    assert screen.admitted(screen.passed(lift), [5, 0]) == [5, 0]
     assert screen.passed(Tree.from_ptb("(X y)")) == 0
-    assert screen.admitted(0, range(5)) == [2]
+    assert screen.admitted(0, range(10)) == [2]
 
 
 def test_rule_engine_gives_what_it_gives_unscreened(shipped_rules, sample_trees, monkeypatch):

@@ -30,7 +30,7 @@ from manualplan.rules.tregex.regexes import searcher
 from manualplan.trees.labels import basic_category
 from manualplan.trees.tree import Tree
 
-__all__ = ["Match", "Pattern", "compile_pattern", "compile_ast"]
+__all__ = ["LabelNeeds", "Match", "Pattern", "compile_pattern", "compile_ast"]
 
 
 @dataclass(frozen=True)
@@ -625,15 +625,68 @@ def _required_labels(node: NodePattern) -> list[tuple]:
     return sorted(unique, key=lambda key: key[0].kind != "exact" or key[1] or key[2])
 
 
-def _label_needs(alternatives: tuple[NodePattern, ...]) -> tuple[tuple[_LabelTable, ...], ...] | None:
-    """Per alternative, the label tables some node of a tree must pass for it to match there
-    (its root's own label included); None when an alternative needs no label at all."""
+# Relations whose target is a child of the node (`<2`, `<-1` too), or its parent.
+_CHILD_RELATIONS = frozenset({"<", "<,", "<-", "<:"})
+_PARENT_RELATIONS = frozenset({">", ">,", ">-", ">:"})
+
+
+@dataclass(frozen=True)
+class LabelNeeds:
+    """What one alternative of a pattern needs of a tree to match anywhere in it: nodes that
+    pass each of `labels`, and for each (parent, child) of `edges` a node passing the first
+    with a child passing the second. (Read from the parts every match needs: not under
+    `!`, `?` or `|`.)"""
+
+    labels: tuple[_LabelTable, ...]
+    edges: tuple[tuple[_LabelTable, _LabelTable], ...]
+
+
+def _own_table(node: NodePattern) -> _LabelTable | None:
+    d = node.description
+    if d.label is None or d.label.kind in ("any", "root"):
+        return None
+    return _label_test(d.label, d.negated, d.basic_category)
+
+
+def _required_edges(node: NodePattern) -> list[tuple[_LabelTable, _LabelTable]]:
+    """The (parent, child) label tests some edge of the tree must pass for `node` to match:
+    those of the parent and child relations every match of it needs."""
+    found: list[tuple[_LabelTable, _LabelTable]] = []
+    pending: list[NodePattern] = [node]
+    while pending:
+        n = pending.pop()
+        own = _own_table(n)
+        conditions = [n.condition] if n.condition is not None else []
+        while conditions:
+            c = conditions.pop()
+            if isinstance(c, And):
+                conditions.extend(c.parts)
+            elif isinstance(c, RelatedTo):
+                pending.append(c.target)
+                target = _own_table(c.target)
+                if own is None or target is None or c.relation.chain is not None:
+                    continue
+                if c.relation.op in _CHILD_RELATIONS:
+                    found.append((own, target))
+                elif c.relation.op in _PARENT_RELATIONS:
+                    found.append((target, own))
+            elif isinstance(c, ChildSequence):
+                pending.extend(c.children)
+                if own is not None:
+                    found.extend((own, t) for t in map(_own_table, c.children) if t is not None)
+    return list({(id(a), id(b)): (a, b) for a, b in found}.values())
+
+
+def _label_needs(alternatives: tuple[NodePattern, ...]) -> tuple[LabelNeeds, ...] | None:
+    """Per alternative, what it needs of a tree (its root's own label included); None when
+    an alternative needs no label at all."""
     needs = []
     for alternative in alternatives:
         required = _required_labels(alternative)
         if not required:
             return None
-        needs.append(tuple(_label_test(*key) for key in required))
+        needs.append(LabelNeeds(tuple(_label_test(*key) for key in required),
+                                tuple(_required_edges(alternative))))
     return tuple(needs)
 
 

@@ -1,11 +1,13 @@
 """Which of many patterns may match a tree, answered for all of them at once.
 
 A rule set tries some fifty patterns on every tree, and most cannot match there: the tree
-lacks a label one of them needs (a `PRT`, a verb `/^(?i:switch|turn)$/`). `Pattern.may_match`
-finds that out pattern by pattern, label test by label test. A `PatternScreen` gives every
-label test its patterns need one bit; a tree's labels give the mask of the tests some node of
-it passes (one lookup per distinct label, each label's bits remembered across trees), and a
-pattern may match where one of its alternatives has all its bits in that mask.
+lacks a label one of them needs (a `PRT`, a verb `/^(?i:switch|turn)$/`), or has it but not
+where the pattern needs it (`turn` is there, but as a noun: no `/^VB/` over it). A
+`PatternScreen` gives one bit to every label test its patterns need (`LabelNeeds.labels`)
+and one to every parent-child pair of tests (`LabelNeeds.edges`). A tree's nodes give the
+mask of the tests some node passes and the pairs some edge passes, and a pattern may match
+where one of its alternatives has all its bits in that mask. Each label's bits and each
+edge's pairs (keyed by the bits of its two ends) are remembered across trees.
 """
 
 from __future__ import annotations
@@ -40,26 +42,61 @@ class _LabelBits(dict):
         return bits
 
 
+class _EdgeBits(dict):
+    """(parent's label bits, child's label bits) -> the bits of the pairs of tests that
+    edge passes, filled on first sight. Bit k is pair k of `pairs`, placed at `shift`."""
+
+    __slots__ = ("pairs", "shift")
+
+    def __init__(self, pairs: Sequence[tuple[int, int]], shift: int):
+        super().__init__()
+        self.pairs = pairs
+        self.shift = shift
+
+    def __missing__(self, ends: tuple[int, int]) -> int:
+        if len(self) > _CACHE_LIMIT:
+            self.clear()
+        parent, child = ends
+        bits = 0
+        for k, (p, c) in enumerate(self.pairs):
+            if parent >> p & 1 and child >> c & 1:
+                bits |= 1 << k
+        bits <<= self.shift
+        self[ends] = bits
+        return bits
+
+
 class PatternScreen:
-    """The patterns of a rule set, screened together by the labels a tree holds: a pattern
-    the screen rules out surely matches nothing in the tree (the converse does not hold)."""
+    """The patterns of a rule set, screened together by the labels a tree holds and where:
+    a pattern the screen rules out surely matches nothing in the tree (the converse does
+    not hold)."""
 
     def __init__(self, patterns: Sequence[Pattern]):
-        bit_of: dict[object, int] = {}      # a label table's token -> its bit
+        bit_of: dict[int, int] = {}         # id of a label table -> its bit
         tables: list = []
+
+        def bit(table) -> int:
+            found = bit_of.get(id(table))
+            if found is None:
+                found = bit_of[id(table)] = len(tables)
+                tables.append(table)
+            return found
+
+        pair_of: dict[tuple[int, int], int] = {}    # (parent bit, child bit) -> its pair
+        per_pattern: list[list[tuple[int, list[int]]]] = []
+        for pattern in patterns:
+            alternatives = []
+            for needs in pattern.label_needs or ():
+                labels = functools.reduce(operator.or_, (1 << bit(t) for t in needs.labels), 0)
+                pairs = [pair_of.setdefault((bit(p), bit(c)), len(pair_of))
+                         for p, c in needs.edges]
+                alternatives.append((labels, pairs))
+            per_pattern.append(alternatives)
+        shift = len(tables)                 # pair bits sit above the label bits
         common: list[int] = []              # per pattern, the bits all its alternatives need
         alternatives: dict[int, tuple[int, ...]] = {}   # each alternative's, where several
-        for index, pattern in enumerate(patterns):
-            masks = []
-            for alternative in pattern.label_needs or ():
-                mask = 0
-                for table in alternative:
-                    bit = bit_of.get(table.token)
-                    if bit is None:
-                        bit = bit_of[table.token] = len(tables)
-                        tables.append(table)
-                    mask |= 1 << bit
-                masks.append(mask)
+        for index, alts in enumerate(per_pattern):
+            masks = [labels | sum(1 << (shift + k) for k in set(pairs)) for labels, pairs in alts]
             shared = functools.reduce(operator.and_, masks) if masks else 0
             common.append(shared)
             if any(mask != shared for mask in masks):
@@ -67,17 +104,32 @@ class PatternScreen:
         self._common = tuple(common)
         self._alternatives = alternatives
         self._bits = _LabelBits(tuple(tables))
+        pairs = tuple(pair_of)
+        self._edges = _EdgeBits(pairs, shift)
+        # The label bits that matter at either end of an edge: the others are masked off,
+        # so most edges (a word under its tag) are skipped and fewer keys are remembered.
+        self._parent_side = functools.reduce(operator.or_, (1 << p for p, _ in pairs), 0)
+        self._child_side = functools.reduce(operator.or_, (1 << c for _, c in pairs), 0)
         self._token = object()              # this screen's key in a tree's memo
 
     def passed(self, tree: Tree) -> int:
-        """The mask of the label tests some node of `tree` passes (kept on the tree)."""
+        """The mask of the label tests some node of `tree` passes and of the pairs some edge
+        passes (kept on the tree)."""
         return tree.memo(self._token, self._passed)
 
     def _passed(self, tree: Tree) -> int:
         bits = self._bits
-        mask = 0
-        for label in tree.label_index():
-            mask |= bits[label]
+        node_bits = [bits[label] for label in tree.labels]
+        mask = functools.reduce(operator.or_, node_bits, 0)
+        parent_side, child_side, edges = self._parent_side, self._child_side, self._edges
+        if parent_side:
+            parents = tree.parent
+            for child in range(1, len(node_bits)):
+                lower = node_bits[child] & child_side
+                if lower:
+                    upper = node_bits[parents[child]] & parent_side
+                    if upper:
+                        mask |= edges[upper, lower]
         return mask
 
     def admitted(self, passed: int, indexes: Iterable[int]) -> list[int]:
