@@ -87,7 +87,8 @@ EXTRA_PATTERNS = ("NP < NN", "@NP < /^(?i:the)$/", "!NP < DT", "X < Y | VP < NP=
 def test_screen_rules_out_only_patterns_that_match_nothing(shipped_rules, sample_trees):
     trees = list(sample_trees)
     trees += [r.pruned for r in map(shipped_rules.run, trees) if r.pruned is not None]
-    patterns = [r.pattern for r in shipped_rules.rules] + [compile_pattern(p) for p in EXTRA_PATTERNS]
+    patterns = [r.pattern for r in shipped_rules.rules]
+    patterns += [compile_pattern(p) for p in EXTRA_PATTERNS]
     screen = PatternScreen(patterns)
     ruled_out = tried = 0
     for tree in trees:
