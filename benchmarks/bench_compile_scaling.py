@@ -1,7 +1,7 @@
 """Does `compile` stay linear in the manual's size? Time per sentence at 1k, 5k and 20k.
 
     NLTK_DATA=../shared/nltk_data .venv/bin/python benchmarks/bench_compile_scaling.py
-        [--sizes 1000 5000 20000] [--repeat N]
+        [--sizes 1000 5000 20000] [--repeat N] [--quiet]
 
 Builds manuals of each size from the sentences of the regression manuals (tests/data/manuals,
 cycled), warms a private parse cache with them first (so parsing is a cache hit, as when a
@@ -26,6 +26,7 @@ sys.path.insert(0, str(REPO))
 os.environ.setdefault("NLTK_DATA", str(REPO.parent / "shared" / "nltk_data"))
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
+from manualplan.cli.progress import Progress  # noqa: E402
 from manualplan.data import rules_dir  # noqa: E402
 from manualplan.io import read_text  # noqa: E402
 from manualplan.parse import ParseCache, get_parser  # noqa: E402
@@ -65,20 +66,24 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--sizes", type=int, nargs="+", default=[1000, 5000, 20000])
     ap.add_argument("--repeat", type=int, default=1, help="best of N runs per size")
+    ap.add_argument("-q", "--quiet", action="store_true", help="show no progress")
     args = ap.parse_args(argv)
 
     pool = sentence_pool()
     rules, parser, lexicon = load_rules(rules_dir()), get_parser("pcfg"), load_lexicon()
-    with tempfile.TemporaryDirectory(prefix="bench-scaling-") as tmp:
+    with tempfile.TemporaryDirectory(prefix="bench-scaling-") as tmp, \
+            Progress.for_command(args.quiet) as progress:
         cache = ParseCache(Path(tmp) / "parses.sqlite3")
-        compile_text(manual_of(pool, len(pool)), "warm.txt", rules=rules, parser=parser,
-                     cache=cache, lexicon=lexicon)      # every sentence parsed once, cached
+        with progress.task(f"parsing the {len(pool)} sentences once (the cache's warm-up)"):
+            compile_text(manual_of(pool, len(pool)), "warm.txt", rules=rules, parser=parser,
+                         cache=cache, lexicon=lexicon)
         print(f"{len(pool)} distinct sentences, parse cache warm; CPU time, best of {args.repeat}")
         print(f"{'sentences':>10} {'steps':>8} {'ms/sentence':>12} {'vs smallest':>12}")
         first = None
         for size in args.sizes:
-            per, steps = seconds_per_sentence(manual_of(pool, size), rules, parser, cache,
-                                              lexicon, args.repeat)
+            with progress.task(f"compiling {size:,} sentences"):
+                per, steps = seconds_per_sentence(manual_of(pool, size), rules, parser, cache,
+                                                  lexicon, args.repeat)
             first = first or per
             print(f"{size:>10,} {steps:>8,} {1000 * per:>12.3f} {per / first:>11.2f}x")
         cache.close()

@@ -2,7 +2,7 @@
 LocalCluster of N workers, and the speed-up of each over --jobs 1, measured in the same run.
 
     NLTK_DATA=../shared/nltk_data .venv/bin/python benchmarks/bench_corpus.py
-        [--manuals 200] [--jobs 2] [--no-dask]
+        [--manuals 200] [--jobs 2] [--no-dask] [--quiet]
 
 The corpus is the regression manuals (`tests/data/manuals/*.txt`) copied over and over into
 folders of their own until there are --manuals of them, compiled with the parse cache off
@@ -81,11 +81,15 @@ def main() -> int:
     parser.add_argument("--manuals", type=int, default=200, help="how many manuals (200)")
     parser.add_argument("--jobs", type=int, default=2, help="worker processes to compare (2)")
     parser.add_argument("--no-dask", action="store_true", help="leave the Dask run out")
+    parser.add_argument("-q", "--quiet", action="store_true", help="show no progress")
     args = parser.parse_args()
+    sys.path.insert(0, str(REPO))
+    from manualplan.cli.progress import Progress
     if args.manuals < 1 or args.jobs < 2:
         parser.error("--manuals must be 1 or more and --jobs 2 or more")
     dask = not args.no_dask and importlib.util.find_spec("distributed") is not None
-    with tempfile.TemporaryDirectory(prefix="manualplan-bench-corpus-") as tmp:
+    with tempfile.TemporaryDirectory(prefix="manualplan-bench-corpus-") as tmp, \
+            Progress.for_command(args.quiet) as progress:
         root = Path(tmp)
         size = make_corpus(root / "corpus", args.manuals)
         ways = {"--jobs 1": ["--jobs", "1"],
@@ -96,7 +100,8 @@ def main() -> int:
         times, outs = {}, {}
         for name, extra in ways.items():
             outs[name] = root / f"out{len(outs)}"
-            times[name] = compile_corpus(root / "corpus", outs[name], extra)
+            with progress.task(f"compiling the corpus with {name}"):
+                times[name] = compile_corpus(root / "corpus", outs[name], extra)
         first = next(iter(outs.values()))
         agree = all(same_plans(first, out) for out in outs.values())
     print(f"{args.manuals} manuals ({size / 1e3:.0f} kB, the regression set repeated), "

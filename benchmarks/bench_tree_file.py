@@ -1,7 +1,7 @@
 """Peak memory and time of `manualplan match --count` on a big tree file, streamed, against
 reading the same file whole first (what `match` did before), in the same run.
 
-    .venv/bin/python benchmarks/bench_tree_file.py [--mb 100] [--pattern 'VP < NP'] [--no-peer]
+    .venv/bin/python benchmarks/bench_tree_file.py [--mb 100] [--pattern 'VP < NP'] [--no-peer] [--quiet]
 
 The file is the instruction treebank (`manualplan/parse/treebank/instructions-train.mrg`)
 repeated, once one tree per line and once indented, until it is --mb megabytes. Both runs are
@@ -37,7 +37,6 @@ print(sum(1 for tree in trees for _ in pattern.matches(tree)))
 
 def make_tree_file(path: Path, megabytes: float) -> int:
     """Write the treebank over and over to `path` until it holds `megabytes`; its size."""
-    sys.path.insert(0, str(REPO))
     from manualplan.trees.ptb import read_tree_file
     trees = read_tree_file(TREEBANK)
     block = ("".join(t.to_ptb() + "\n" for t in trees)
@@ -70,16 +69,24 @@ def main() -> int:
     parser.add_argument("--mb", type=float, default=100.0, help="size of the tree file (100)")
     parser.add_argument("--pattern", default="VP < NP")
     parser.add_argument("--no-peer", action="store_true", help="leave out the whole-file run")
+    parser.add_argument("-q", "--quiet", action="store_true", help="show no progress")
     args = parser.parse_args()
-    with tempfile.TemporaryDirectory(prefix="manualplan-bench-trees-") as tmp:
+    sys.path.insert(0, str(REPO))
+    from manualplan.cli.progress import Progress
+    with tempfile.TemporaryDirectory(prefix="manualplan-bench-trees-") as tmp, \
+            Progress.for_command(args.quiet) as progress:
         path = Path(tmp) / "trees.mrg"
-        size = make_tree_file(path, args.mb)
+        with progress.task(f"writing {args.mb:g} MB of trees"):
+            size = make_tree_file(path, args.mb)
         runs = {"match --count (streamed)": [sys.executable, "-m", "manualplan", "match",
                                              "--count", args.pattern, str(path)]}
         if not args.no_peer:
             runs["read whole, then match"] = [sys.executable, "-c", WHOLE_FILE, args.pattern,
                                               str(path)]
-        results = {name: run(argv) for name, argv in runs.items()}
+        results = {}
+        for name, argv in runs.items():
+            with progress.task(name):
+                results[name] = run(argv)
     counts = sorted({printed for _, _, printed in results.values()})
     agree = len(counts) == 1
     print(f"{args.pattern!r} over {size / 1e6:.1f} MB of trees: {' vs '.join(counts)} matches"
