@@ -61,8 +61,11 @@ def caret_excerpt(text: str, line: int, column: int) -> str:
     lines = text.split("\n")
     if not 1 <= line <= len(lines):
         return ""
+    # Controls are shown escaped (a manual's ESC must not act on the terminal), and the
+    # caret counts the escapes' width.
     shown = lines[line - 1].rstrip("\r").expandtabs(1)
-    return f"    {shown}\n    {' ' * display_width(shown[:column - 1])}^"
+    return (f"    {printable(shown)}\n"
+            f"    {' ' * display_width(printable(shown[:column - 1]))}^")
 
 
 def display_width(text: str) -> int:

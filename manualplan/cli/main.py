@@ -86,8 +86,9 @@ def _show_our_warnings_plainly(command: str) -> None:
 def error_text(error, command: str) -> str:
     """How `manualplan COMMAND` shows a ManualplanError: a SourceError as it is (it starts
     with file:line:col), any other after `manualplan COMMAND: error: `."""
-    from manualplan.errors import SourceError
-    return str(error) if isinstance(error, SourceError) else f"manualplan {command}: error: {error}"
+    from manualplan.errors import SourceError, printable
+    text = str(error) if isinstance(error, SourceError) else f"manualplan {command}: error: {error}"
+    return printable(text)      # a message may quote a file's name or text
 
 
 def _run(args: argparse.Namespace) -> int:

@@ -314,3 +314,15 @@ def test_compile_and_parse_print_no_escape_sequences(tmp_path, capsys):
     for argv in (["compile", manual], ["parse", "--format", "pretty", manual]):
         code, out, err = run_cli(argv, capsys)
         assert "\x1b" not in out and "\x07" not in out and "\\x1b[31m" in out, (argv, out)
+
+
+def test_an_error_excerpt_and_a_file_name_cannot_drive_the_terminal(tmp_path, capsys):
+    manual = tmp_path / "m.txt"
+    manual.write_bytes("Press \x1b[2J the ".encode() + b"\xe9 key.\n")
+    code, out, err = run_cli(["compile", manual], capsys)
+    assert code == 2 and "\x1b" not in err
+    excerpt, caret = err.splitlines()[1:3]
+    assert excerpt == "    Press \\x1b[2J the \ufffd key."
+    assert caret.index("^") == excerpt.index("\ufffd"), "the caret stays under the bad byte"
+    code, out, err = run_cli(["compile", tmp_path / "no\x1b[2Jsuch.txt"], capsys)
+    assert code == 2 and "\x1b" not in err and "no\\x1b[2Jsuch.txt: no such file" in err
