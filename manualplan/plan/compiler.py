@@ -32,7 +32,8 @@ engine keeps them through surgery), so spans map straight to the user's text.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from bisect import bisect_left, insort
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field, replace
 from itertools import groupby
 
@@ -98,14 +99,35 @@ class _Referent:
     place: bool = False                 # mentioned as a location ("into the bowl")
 
 
+# A pronoun's antecedent is looked for this many sentences back at most: manuals refer a few
+# sentences back, and an unbounded look-back makes a long manual quadratic.
+LOOKBACK_SENTENCES = 50
+
+
 @dataclass
 class _Discourse:
-    """The referents mentioned so far, in text order."""
+    """The referents mentioned so far, by where they end in the text."""
 
-    referents: list[_Referent] = field(default_factory=list)
+    # Each position's referents in the order mentioned, and the positions in text order.
+    at_position: dict[tuple[int, int], list[_Referent]] = field(default_factory=dict)
+    positions: list[tuple[int, int]] = field(default_factory=list)
 
     def mention(self, referent: _Referent) -> None:
-        self.referents.append(referent)
+        same = self.at_position.get(referent.where)
+        if same is None:
+            same = self.at_position[referent.where] = []
+            insort(self.positions, referent.where)      # nearly always at the end
+        same.append(referent)
+
+    def _latest_first(self, at: tuple[int, int]) -> Iterator[_Referent]:
+        """The referents ending before `at`, latest first (those at one position in the
+        order mentioned), within the look-back."""
+        oldest = at[0] - LOOKBACK_SENTENCES
+        for i in range(bisect_left(self.positions, at) - 1, -1, -1):
+            where = self.positions[i]
+            if where[0] < oldest:
+                return
+            yield from self.at_position[where]
 
     def resolve(self, pronoun: str, at: tuple[int, int], kind: ActionKind,
                 exclude: Sequence[ObjectRef] = (), as_place: bool = False) -> tuple[ObjectRef, ...]:
@@ -116,14 +138,20 @@ class _Discourse:
         either ("Pour water into the bowl and squeeze a lemon into it"). A verb that fills
         containers takes the whole a part belongs to."""
         plural = pronoun in PLURAL_PRONOUNS
-        earlier = sorted((r for r in self.referents if r.where < at
-                          and not any(o in exclude for o in r.objects)),
-                         key=lambda r: r.where, reverse=True)
-        fitting = ([r for r in earlier if r.plural == plural and (as_place or not r.place)]
-                   or [r for r in earlier if r.plural == plural] or earlier)
-        if not fitting:
+        same_number = latest = None
+        for r in self._latest_first(at):
+            if any(o in exclude for o in r.objects):
+                continue
+            if r.plural == plural:
+                if as_place or not r.place:
+                    chosen = r
+                    break
+                same_number = same_number or r
+            latest = latest or r
+        else:
+            chosen = same_number or latest
+        if chosen is None:
             return ()
-        chosen = fitting[0]
         if kind in FILLS_CONTAINERS and chosen.whole is not None:
             return (chosen.whole,)
         return chosen.objects

@@ -136,7 +136,7 @@ def test_rules_test_on_a_deep_example_tree(tmp_path, capsys):
 
 # -- 8. compile is linear in the plan's size ---------------------------------------------------
 
-def _per_sentence_seconds(shipped_rules, count: int) -> float:
+def _compiled(shipped_rules, count: int):
     from manualplan.plan.compiler import SentenceInput, compile_plan
     from manualplan.plan.lexicon import load_lexicon
     tree = Tree.from_ptb("(ROOT (S (VP (VB Press) (NP (DT the) (NN key))) (. .)))")
@@ -144,18 +144,30 @@ def _per_sentence_seconds(shipped_rules, count: int) -> float:
     spans = ((0, 5), (6, 9), (10, 13), (13, 14))
     sentences = [SentenceInput(i, "Press the key.", (15 * i, 15 * i + 14), spans, tree,
                                result.pruned, result.records) for i in range(1, count + 1)]
-    lexicon = load_lexicon()
-    start = time.process_time()
-    plan = compile_plan(sentences, lexicon, source="m.txt", title=None, parser={})
-    assert [s.id for s in plan.steps[:2]] == ["1.1", "2.1"]
-    return (time.process_time() - start) / count
+    return compile_plan(sentences, load_lexicon(), source="m.txt", title=None, parser={})
 
 
-def test_compile_time_per_sentence_does_not_grow_with_the_plan(shipped_rules):
-    # Was quadratic: each step counted the earlier steps of its sentence by a full rescan.
-    small = min(_per_sentence_seconds(shipped_rules, 1_000) for _ in range(3))
-    large = _per_sentence_seconds(shipped_rules, 8_000)
-    assert large < 2.5 * small, (small, large)
+def test_compile_numbers_steps_right_across_a_long_manual(shipped_rules):
+    # Was quadratic: each step counted the earlier steps of its sentence by a full rescan
+    # (benchmarks/bench_compile_scaling.py measures the time; this holds the numbering).
+    plan = _compiled(shipped_rules, 3_000)
+    assert [s.id for s in plan.steps[-2:]] == ["2999.1", "3000.1"]
+
+
+def test_a_pronoun_looks_back_a_bounded_way():
+    # Was quadratic: each pronoun sorted every referent of the manual so far.
+    from manualplan.plan.compiler import LOOKBACK_SENTENCES, _Discourse, _Referent
+    from manualplan.plan.model import ActionKind, ObjectRef
+    discourse = _Discourse()
+    for sentence in range(1, 10_001):
+        discourse.mention(_Referent((sentence, 3), (ObjectRef("key"),), plural=False))
+    examined = list(discourse._latest_first((10_001, 0)))
+    assert len(examined) == LOOKBACK_SENTENCES
+    assert discourse.resolve("it", (10_001, 0), ActionKind.PRESS) == (ObjectRef("key"),)
+    assert discourse.resolve("them", (10_001, 0), ActionKind.PRESS) == (ObjectRef("key"),)
+    far = _Discourse()
+    far.mention(_Referent((1, 3), (ObjectRef("lid"),), plural=False))
+    assert far.resolve("it", (2 + LOOKBACK_SENTENCES, 0), ActionKind.OPEN) == ()
 
 
 # -- 9.–11. writing output ----------------------------------------------------------------------
