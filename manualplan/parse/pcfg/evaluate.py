@@ -87,17 +87,19 @@ class Evaluation:
         """The scores as one line of text."""
         return (f"{self.name}: {self.sentences} sentences, P {self.precision:.2f} "
                 f"R {self.recall:.2f} F1 {self.f1:.2f}, tags {self.tag_accuracy:.2f} %, "
-                f"exact {self.exact_match:.2f} %, imperative verb VB {self.imperative_vb:.2f} % "
-                f"of {self.imperatives}, fallbacks {self.fallbacks}, "
+                f"exact {self.exact_match:.2f} %{self._verbs()}, fallbacks {self.fallbacks}, "
                 f"{self.sentences / max(self.seconds, 1e-9):.1f} sentences/s wall, "
                 f"{self.sentences / max(self.cpu_seconds, 1e-9):.1f} /s CPU")
 
     def brief(self) -> str:
         """The accuracy figures alone, as one line (for a subset of a scored set)."""
-        verbs = (f", imperative verb VB {self.imperative_vb:.2f} % of {self.imperatives}"
-                 if self.imperatives else "")
         return (f"{self.name}: {self.sentences} sentences, F1 {self.f1:.2f}, "
-                f"tags {self.tag_accuracy:.2f} %, exact {self.exact_match:.2f} %{verbs}")
+                f"tags {self.tag_accuracy:.2f} %, exact {self.exact_match:.2f} %{self._verbs()}")
+
+    def _verbs(self) -> str:
+        # A set without imperatives (WSJ) has no such figure, not a score of 0 %.
+        return (f", imperative verb VB {self.imperative_vb:.2f} % of {self.imperatives}"
+                if self.imperatives else "")
 
 
 def imperative_verb(gold: Tree) -> int | None:
