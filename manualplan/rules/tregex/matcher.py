@@ -61,6 +61,10 @@ class _Compiled:
     # For a pure node pattern: its count without the description test, for match roots
     # already filtered by that test.
     count_given_label: Count | None = None
+    # For an impure node pattern whose description is its label test and at most a name
+    # (`NP=object`, `VP < NP=o`): (the name or None, the condition's gen or None), so a
+    # relation that has tested the label already can bind and go on in its own generator.
+    after_label: tuple[str | None, Gen | None] | None = None
 
     @property
     def pure(self) -> bool:
@@ -157,7 +161,7 @@ def _compile_node(node: NodePattern) -> _Compiled:
         def gen(t, n, names, vars_):
             if test(t, n):
                 yield from cgen(t, n, names, vars_)
-        return _Compiled(gen)
+        return _Compiled(gen, after_label=(None, cgen))
 
     name, link, basic = d.name, d.link, d.basic_category
     groups = tuple((g.group, g.variable) for g in d.variables)
@@ -184,7 +188,7 @@ def _compile_node(node: NodePattern) -> _Compiled:
                     yield
                 else:
                     yield from cgen(t, n, names, vars_)
-        return _Compiled(gen)
+        return _Compiled(gen, after_label=(name, cgen))
 
     def gen(t, n, names, vars_):
         if not test(t, n):
@@ -267,13 +271,15 @@ def _compile_related(c: RelatedTo) -> _Compiled:
         def gen(t, n, names, vars_):
             for m in cands(t, n):
                 yield from tgen(t, m, names, vars_)
-    else:
+    elif target.after_label is None:
         # The target's label test first: no generator is made for a candidate it rejects.
         def gen(t, n, names, vars_):
             labels = t.labels
             for m in cands(t, n):
                 if own[labels[m]]:
                     yield from tgen(t, m, names, vars_)
+    else:
+        gen = _related_after_label(cands, own, *target.after_label)
 
     if not target.pure:
         return _Compiled(gen)
@@ -328,6 +334,42 @@ def _compile_related(c: RelatedTo) -> _Compiled:
                 return True
         return False
     return _Compiled(gen, count, exists)
+
+
+def _related_after_label(cands: rel.Candidates, own: _LabelTable, name: str | None,
+                         cgen: Gen | None) -> Gen:
+    """The ways of `relation target` where the target is its label test, then binding `name`
+    and its condition `cgen` (each optional): done here for each candidate the label test
+    passes, with no generator of the target's own (the hot path of rule patterns)."""
+    if name is None:
+        def gen(t, n, names, vars_):
+            labels = t.labels
+            for m in cands(t, n):
+                if own[labels[m]]:
+                    yield from cgen(t, m, names, vars_)
+        return gen
+
+    def gen(t, n, names, vars_):
+        labels = t.labels
+        for m in cands(t, n):
+            if not own[labels[m]]:
+                continue
+            current = names.get(name)
+            if current is None:
+                names[name] = m
+                try:
+                    if cgen is None:
+                        yield
+                    else:
+                        yield from cgen(t, m, names, vars_)
+                finally:
+                    del names[name]
+            elif current == m:
+                if cgen is None:
+                    yield
+                else:
+                    yield from cgen(t, m, names, vars_)
+    return gen
 
 
 def _bare_exact_labels(node: NodePattern) -> tuple[str, ...] | None:
