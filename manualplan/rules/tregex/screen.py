@@ -23,23 +23,25 @@ __all__ = ["PatternScreen"]
 
 
 class _LabelBits(dict):
-    """label -> the bits of the label tests it passes, filled on first sight."""
+    """label -> (the bits of the label tests it passes, those of them some pair needs of a
+    parent, those some pair needs of a child), filled on first sight."""
 
-    __slots__ = ("tables",)
+    __slots__ = ("tables", "parent_side", "child_side")
 
-    def __init__(self, tables: Sequence):
+    def __init__(self, tables: Sequence, parent_side: int, child_side: int):
         super().__init__()
         self.tables = tables
+        self.parent_side, self.child_side = parent_side, child_side
 
-    def __missing__(self, label: str) -> int:
+    def __missing__(self, label: str) -> tuple[int, int, int]:
         if len(self) > _CACHE_LIMIT:  # words are unbounded; labels are not
             self.clear()
         bits = 0
         for bit, table in enumerate(self.tables):
             if table[label]:
                 bits |= 1 << bit
-        self[label] = bits
-        return bits
+        found = self[label] = (bits, bits & self.parent_side, bits & self.child_side)
+        return found
 
 
 class _EdgeBits(dict):
@@ -103,13 +105,13 @@ class PatternScreen:
                 alternatives[index] = tuple(masks)
         self._common = tuple(common)
         self._alternatives = alternatives
-        self._bits = _LabelBits(tuple(tables))
         pairs = tuple(pair_of)
         self._edges = _EdgeBits(pairs, shift)
         # The label bits that matter at either end of an edge: the others are masked off,
         # so most edges (a word under its tag) are skipped and fewer keys are remembered.
-        self._parent_side = functools.reduce(operator.or_, (1 << p for p, _ in pairs), 0)
-        self._child_side = functools.reduce(operator.or_, (1 << c for _, c in pairs), 0)
+        self._bits = _LabelBits(tuple(tables),
+                                functools.reduce(operator.or_, (1 << p for p, _ in pairs), 0),
+                                functools.reduce(operator.or_, (1 << c for _, c in pairs), 0))
         self._token = object()              # this screen's key in a tree's memo
 
     def passed(self, tree: Tree) -> int:
@@ -118,18 +120,19 @@ class PatternScreen:
         return tree.memo(self._token, self._passed)
 
     def _passed(self, tree: Tree) -> int:
-        bits = self._bits
-        node_bits = [bits[label] for label in tree.labels]
-        mask = functools.reduce(operator.or_, node_bits, 0)
-        parent_side, child_side, edges = self._parent_side, self._child_side, self._edges
-        if parent_side:
-            parents = tree.parent
-            for child in range(1, len(node_bits)):
-                lower = node_bits[child] & child_side
-                if lower:
-                    upper = node_bits[parents[child]] & parent_side
-                    if upper:
-                        mask |= edges[upper, lower]
+        bits, edges = self._bits, self._edges
+        labels, parents = tree.labels, tree.parent
+        mask = 0
+        for label, nodes in tree.label_index().items():
+            passed, _, as_child = bits[label]
+            mask |= passed
+            if as_child:
+                for child in nodes:
+                    parent = parents[child]
+                    if parent >= 0:
+                        as_parent = bits[labels[parent]][1]
+                        if as_parent:
+                            mask |= edges[as_parent, as_child]
         return mask
 
     def admitted(self, passed: int, indexes: Iterable[int]) -> list[int]:
