@@ -70,6 +70,13 @@ class Rule:
         """The pattern names the rule claims."""
         return tuple(name for name, _ in self.spec.claims)
 
+    @functools.cached_property
+    def emit_plan(self) -> tuple[tuple[str, tuple[tuple, ...]], ...]:
+        """Per emit, its type and per field (name, node name, literal, optional, the field):
+        what running the emit reads, unpacked once rather than per match."""
+        return tuple((e.type, tuple((f.name, f.node, f.literal, f.optional, f) for f in e.fields))
+                     for e in self.spec.emits)
+
 
 @dataclass(frozen=True)
 class Stage:
@@ -271,39 +278,42 @@ def _run_emit_stage(stage: str, rules: Iterable[Rule], tree: Tree, positions: tu
     for rule in rules:
         claim_names = rule.claim_names
         claims_now: dict[int, str] = {}
+        emits = rule.emit_plan
         seen: set[tuple] = set()
         for sequence, match in enumerate(rule.pattern.matches(tree, screened=True)):
             names = match.names
-            claim_nodes = [names[n] for n in claim_names if n in names]
-            blocked = next((n for n in claim_nodes if n in claimed), None)
+            claim_nodes = [names[n] for n in claim_names if n in names] if claim_names else ()
+            blocked = next((n for n in claim_nodes if n in claimed), None) if claimed else None
             if blocked is not None:
                 skipped.append(Skip(stage, rule.id, span_of(match.node),
                                     f"{span_of(blocked).describe()} is claimed by "
                                     f"{claimed[blocked]}"))
                 continue
-            for emit_index, emit in enumerate(rule.spec.emits):
-                bound = tuple(names.get(f.node) if f.node else None for f in emit.fields)
+            anchor = None
+            for emit_index, (type_, fields_of) in enumerate(emits):
+                bound = tuple([names.get(node) if node else None
+                               for _, node, _, _, _ in fields_of])
                 key = (emit_index, match.node, bound)
                 if key in seen:
                     continue        # the same nodes reached by another way through the pattern
                 seen.add(key)
                 fields: dict[str, NodeSpan | str | None] = {}
-                for f, node in zip(emit.fields, bound):
-                    if f.literal is not None:
-                        fields[f.name] = f.literal
+                for (name, node_name, literal, optional, spec), node in zip(fields_of, bound):
+                    if literal is not None:
+                        fields[name] = literal
                     elif node is not None:
-                        fields[f.name] = span_of(node)
-                    elif f.optional:
-                        fields[f.name] = None
+                        fields[name] = span_of(node)
+                    elif optional:
+                        fields[name] = None
                     else:
-                        raise f.where.error(
-                            f"rule {rule.name}: node {f.node!r} is not bound in this match "
+                        raise spec.where.error(
+                            f"rule {rule.name}: node {node_name!r} is not bound in this match "
                             f"(on {tree.to_ptb(match.node)}): it sits in an optional part of "
-                            "the pattern", f"`{f.name}={f.node}?` to allow an unbound node")
-                anchor = span_of(match.node)
+                            "the pattern", f"`{name}={node_name}?` to allow an unbound node")
+                if anchor is None:
+                    anchor = span_of(match.node)
                 # `fields` is ours alone: wrap it rather than have Record copy it.
-                record = Record(emit.type, rule.id, stage, anchor,
-                                MappingProxyType(fields))
+                record = Record(type_, rule.id, stage, anchor, MappingProxyType(fields))
                 keyed.append(((anchor.first_leaf, rule.order, sequence, emit_index), record))
                 if fired is not None:
                     fired.append(Firing(stage, rule.id, anchor, anchor.ptb,
