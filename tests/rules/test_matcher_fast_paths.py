@@ -6,6 +6,7 @@
   changes a match: compared with the pre-check switched off, on real trees;
 - a pattern `__ > L` tried only at the children of L nodes finds what it finds tried at
   every node;
+- aligning a changed region's words when they did not change is the identity;
 - a `PatternScreen` (the same pre-check for many patterns at once) rules out only patterns
   that match nothing, and the rule engine that uses it gives what it gives without it.
 """
@@ -18,7 +19,7 @@ import pytest
 
 from manualplan.rules.tregex import compile_pattern
 from manualplan.rules.tregex.screen import PatternScreen
-from manualplan.rules.rulefiles.records import NodeSpan, node_span
+from manualplan.rules.rulefiles.records import NO_POSITION, NodeSpan, align_words, node_span
 from manualplan.trees.tree import Tree
 
 
@@ -141,3 +142,15 @@ def test_roots_under_a_parent_label_are_all_the_roots(text, sample_trees):
 def test_parent_label_under_negation_or_alternatives_tries_every_node():
     for text in ("__ !> ROOT", "__ ?> ROOT", "__ [> NP | > VP]", "__ > ROOT | NP", "__ > @NP"):
         assert compile_pattern(text)._roots is None, text
+
+
+@pytest.mark.parametrize("before, after, positions", [
+    ("press the key", "press the key", (0, 1, 2)),          # unchanged: no alignment made
+    ("the the key", "the the key", (0, 1, 2)),
+    ("press the red key", "press key", (0, 3)),             # a prune
+    ("lift lid", "lift the lid", (0, NO_POSITION, 1)),      # a word inserted
+    ("", "", ()),
+])
+def test_align_words(before, after, positions):
+    assert align_words(before.split(), after.split()) == positions
+    assert align_words(tuple(before.split()), tuple(after.split())) == positions

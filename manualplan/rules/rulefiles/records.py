@@ -180,9 +180,12 @@ def align_words(before: Sequence[str], after: Sequence[str]) -> tuple[int, ...]:
     the two sequences recovers (the engine aligns only the changed subtree, so repeated
     words elsewhere in the sentence cannot be confused).
     """
+    before, after = list(before), list(after)
+    if before == after:             # the words unchanged (a relabel, an excise): no alignment
+        return tuple(range(len(after)))
     import difflib
     positions = [NO_POSITION] * len(after)
-    matcher = difflib.SequenceMatcher(None, list(before), list(after), autojunk=False)
+    matcher = difflib.SequenceMatcher(None, before, after, autojunk=False)
     for block in matcher.get_matching_blocks():
         for k in range(block.size):
             positions[block.b + k] = block.a + k
