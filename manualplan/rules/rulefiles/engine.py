@@ -8,6 +8,10 @@ would claim the same node.
 
 Surgery builds new trees, so each word's position in the input sentence is carried
 through every application (`_carry_positions`): records point at input tokens.
+
+Most rules cannot match most trees. A `PatternScreen` of all the rules' patterns finds, from
+the labels a tree holds and where, the rules of a stage that may match it, in one pass; only
+those are tried (and again, after a surgery changed the tree, the stage's rules after it).
 """
 
 from __future__ import annotations
