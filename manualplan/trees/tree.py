@@ -341,7 +341,7 @@ a chunk tree's (word, tag) leaves must become (tag word) subtrees first
         # Inside a subtree, only its last word's piece closes more than the subtree has.
         last = end - 1
         closing = self.depth[last] - self.depth[i]
-        return " ".join(pieces[i:last]) + " " + _escape(self.labels[last]) + ")" * closing
+        return " ".join(pieces[i:last]) + " " + _word_text(self, last) + ")" * closing
 
     def pretty(self, i: int = 0, indent: str = "  ") -> str:
         """Indented brackets, one phrase per line, preterminals kept on one line.
@@ -413,8 +413,18 @@ def _ptb_pieces(tree: Tree) -> list[str]:
     for n in range(len(labels)):
         if children[n]:
             closing[end[n] - 1] += 1
-    return [("(" + _escape(labels[n])) if children[n] else _escape(labels[n]) + ")" * closing[n]
+    return [("(" + _escape(labels[n])) if children[n] else _word_text(tree, n) + ")" * closing[n]
             for n in range(len(labels))]
+
+
+def _word_text(tree: Tree, n: int) -> str:
+    """Word `n` as the brackets write it: in brackets of its own, `(N)`, when it is the first
+    child of a phrase without a label (`( N)` would read N as that label)."""
+    word = _escape(tree.labels[n])
+    parent = tree.parent[n]
+    if parent >= 0 and not tree.labels[parent] and tree.child_index[n] == 0:
+        return "(" + word + ")"
+    return word
 
 
 def _escape(label: str) -> str:

@@ -26,7 +26,8 @@ def test_from_preorder_builds_the_same_tree_as_nested(sample_trees):
 
 
 ODD_TREES = [Tree(("A", ["a b", ("B (x)", ["c)"]), ("C", [])])), Tree("word"),
-             Tree.from_ptb("(A (B) (C (D)))"), Tree.from_ptb("(X (Y (Z w)))")]
+             Tree.from_ptb("(A (B) (C (D)))"), Tree.from_ptb("(X (Y (Z w)))"),
+             Tree(("", ["N"])), Tree(("A", [("", ["b", "c"])]))]
 
 
 def test_subtree_brackets_are_the_subtrees_own(sample_trees):
@@ -58,3 +59,11 @@ def test_deep_tree_needs_no_recursion():
 def test_from_preorder_rejects_inconsistent_counts(labels, counts, why):
     with pytest.raises(ValueError, match=why):
         Tree.from_preorder(labels, counts)
+
+
+def test_a_word_first_under_a_phrase_without_label_reads_back_as_a_word():
+    # `( N)` would read N as the label: the word is written in brackets of its own.
+    for tree in (Tree(("", ["N"])), Tree(("A", [("", ["b", ("C", ["c"])])]))):
+        assert Tree.from_ptb(tree.to_ptb()) == tree
+    assert Tree(("", ["N", "M"])).to_ptb() == "( (N) M)"
+    assert Tree.from_ptb("( (S (NP x)))").to_ptb() == "( (S (NP x)))"
