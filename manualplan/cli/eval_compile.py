@@ -115,13 +115,24 @@ def write_scores(out, scores, verbose: bool) -> None:
                 out.write(f"    spurious {_shown(key)}\n")
             for err in s.attribute_errors:
                 out.write(f"    attr     {err}\n")
+            for key in s.constraint_missing:
+                out.write(f"    missing prohibition  {_shown(key)}\n")
+            for key in s.constraint_spurious:
+                out.write(f"    spurious prohibition {_shown(key)}\n")
+            for where, head in s.check_missing:
+                out.write(f"    missing check  {_place(where)}: {head or '-'}\n")
+            for where, head in s.check_spurious:
+                out.write(f"    spurious check {_place(where)}: {head or '-'}\n")
     write_totals(out, scores)
 
 
 def _shown(key) -> str:
     where, action, head = key
-    place = f"line {-where}" if where < 0 else f"sentence {where}"
-    return f"{place}: {action} {head or '-'}"
+    return f"{_place(where)}: {action} {head or '-'}"
+
+
+def _place(where: int) -> str:
+    return f"line {-where}" if where < 0 else f"sentence {where}"
 
 
 def write_totals(out, scores) -> None:

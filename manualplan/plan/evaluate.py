@@ -28,6 +28,10 @@ class ManualScore:
     check_tp: int = 0
     check_predicted: int = 0
     check_expected: int = 0
+    constraint_missing: tuple[Key, ...] = ()
+    constraint_spurious: tuple[Key, ...] = ()
+    check_missing: tuple[tuple[int, str | None], ...] = ()     # (where, object head)
+    check_spurious: tuple[tuple[int, str | None], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -68,9 +72,15 @@ def step_key(step) -> Key:
 def expected_key(item: dict) -> Key:
     """What identifies an expected step (an `.expected.yaml` item) when scoring: its sentence,
     or for an item placed by line, minus its line (so the two never collide)."""
-    obj = item.get("object")
-    where = int(item["sentence"]) if "sentence" in item else -int(item["line"])
-    return (where, str(item["action"]).lower(), str(obj).lower() if obj else None)
+    return (_where(item), str(item["action"]).lower(), _head(item))
+
+
+def _where(item: dict) -> int:
+    return int(item["sentence"]) if "sentence" in item else -int(item["line"])
+
+
+def _head(item: dict) -> str | None:
+    return str(item["object"]).lower() if item.get("object") else None
 
 
 def score_plan(name: str, plan: Plan, expected: dict, text: str | None = None) -> ManualScore:
@@ -88,11 +98,12 @@ def score_plan(name: str, plan: Plan, expected: dict, text: str | None = None) -
     gold = list(expected.get("steps") or [])
     matched, missing, spurious = _match(predicted, gold, sentence_lines)
     errors = [e for step, g in matched for e in _attribute_errors(step, g)]
-    c_matched, _, _ = _match(list(plan.constraints), list(expected.get("constraints") or []),
-                             sentence_lines)
+    c_matched, c_missing, c_spurious = _match(
+        list(plan.constraints), list(expected.get("constraints") or []), sentence_lines)
     gold_checks = list(expected.get("checks") or [])
     plan_checks = list(getattr(plan, "checks", ()))
-    k_matched, _, _ = _match(plan_checks, gold_checks, sentence_lines, by_action=False)
+    k_matched, k_missing, k_spurious = _match(plan_checks, gold_checks, sentence_lines,
+                                              by_action=False)
     return ManualScore(
         name=name, true_positives=len(matched), predicted=len(predicted), expected=len(gold),
         missing=tuple(sorted(map(expected_key, missing), key=str)),
@@ -101,7 +112,12 @@ def score_plan(name: str, plan: Plan, expected: dict, text: str | None = None) -
         constraint_predicted=len(plan.constraints),
         constraint_expected=len(expected.get("constraints") or []),
         check_tp=len(k_matched), check_predicted=len(plan_checks),
-        check_expected=len(gold_checks))
+        check_expected=len(gold_checks),
+        constraint_missing=tuple(sorted(map(expected_key, c_missing), key=str)),
+        constraint_spurious=tuple(sorted(map(step_key, c_spurious), key=str)),
+        check_missing=tuple(sorted((_where(g), _head(g)) for g in k_missing)),
+        check_spurious=tuple(sorted((c.sentence, c.object.head if c.object else None)
+                                    for c in k_spurious)))
 
 
 class _LineIndex:

@@ -203,6 +203,29 @@ def test_particle_after_the_object_joins_the_verb(compile_trees):
     assert plan.steps[1].location.object.head == "oven"
 
 
+def test_a_particle_belongs_to_its_own_verb_not_to_the_next_conjunct(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Turn) (NP (DT the) (NN heater)) (PRT (RP off)) (CC and) "
+                         "(VB unplug) (NP (PRP it))) (. .)))",
+                         "(ROOT (S (VP (VB Switch) (PRT (RP off)) (CC and) (VB disconnect) "
+                         "(NP (DT the) (NN fan))) (. .)))")
+    assert steps(plan) == [("turn off", "heater"), ("unplug", "heater"),
+                           ("switch off", "fan"), ("disconnect", "fan")]
+
+
+def test_a_particle_read_as_a_preposition_without_an_object_joins_the_verb(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Turn) (NP (DT the) (NN mixer)) (PP (IN off) (PP (IN at) "
+                         "(NP (DT the) (NN socket))))) (. .)))",
+                         "(ROOT (S (VP (VB Clip) (NP (NN lid)) (PP (IN on))) (. .)))",
+                         "(ROOT (S (VP (VB Ease) (NP (DT the) (NN tray)) (ADVP|PRT (RB out))) (. .)))",
+                         "(ROOT (S (VP (VB Lift) (NP (DT the) (NN jar)) (PP (IN out) (PP (IN of) "
+                         "(NP (DT the) (NN base))))) (. .)))")
+    assert steps(plan) == [("turn off", "mixer"), ("clip on", "lid"), ("ease out", "tray"),
+                           ("lift", "jar")]
+    assert (plan.steps[0].location.relation, plan.steps[0].location.object.head) == ("at", "socket")
+    assert (plan.steps[-1].location.relation, plan.steps[-1].location.object.head) == (
+        "out of", "base")
+
+
 def test_when_not_in_use_stays_out_of_the_object(compile_trees):
     plan = compile_trees("(ROOT (S (VP (VB Unplug) (NP (DT the) (NN radio) (NN when)) (ADVP (RB not)) "
                          "(PP (IN in) (NP (NN use)))) (. .)))")

@@ -7,13 +7,13 @@ steps:
   - {line: 6, action: wait, object: null, categories: [non-imperative]}
   - {line: 7, action: take, object: pusher, location: {relation: out of, object: tube}, categories: [layout, attachment]}
   - {line: 8, action: pull, object: clips, modifiers: [locking], categories: [layout, purpose, modifiers, attachment]}
-  - {line: 8, action: lift, object: cover, location: {relation: "off", object: bowl}, categories: [coordination, attachment, layout]}
+  - {line: 8, action: lift up, object: cover, location: {relation: "off", object: bowl}, categories: [coordination, attachment, layout]}
   - {line: 10, action: lift out, object: basket, modifiers: [filter], categories: [fronted, attachment, layout, modifiers]}
   - {line: 10, action: turn, object: basket, categories: [pronoun, fronted, layout]}
   - {line: 12, action: lift off, object: bowl, modifiers: [juice], categories: [layout, attachment, modifiers]}
   - {line: 12, action: empty, object: container, modifiers: [pulp], location: {relation: into, object: bin}, categories: [modifiers, layout]}
   - {line: 14, action: brush, object: mesh, location: {relation: under, object: water}, categories: [layout]}
-  - {line: 15, action: hold up, object: basket, categories: [attachment, purpose, layout]}
+  - {line: 15, action: hold, object: basket, location: {relation: up to, object: light}, categories: [attachment, purpose, layout]}
   - {line: 17, action: wash, object: parts, modifiers: [removable], location: {relation: in, object: water}, categories: [layout, modifiers]}
   - {line: 17, action: rinse, object: parts, categories: [pronoun]}
   - {line: 17, action: leave, object: parts, location: {relation: "on", object: rack}, categories: [pronoun, non-imperative, layout]}
