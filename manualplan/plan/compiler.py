@@ -39,13 +39,20 @@ from itertools import groupby
 from manualplan.plan.lexicon import VerbLexicon
 from manualplan.plan.model import (ActionKind, Check, Condition, Constraint, Diagnostic,
                                    Location, Mood, ObjectRef, Plan, SentenceInfo, Step)
-from manualplan.plan.objects import (PLURAL_PRONOUNS, PRONOUNS, NounPhrase, detokenize,
-                                     is_symbol, noun_phrases)
+from manualplan.plan.objects import (PLURAL_PRONOUNS, PRONOUNS, SUBSTANCES, SURFACE_PARTS,
+                                     NounPhrase, detokenize, is_symbol, noun_phrases)
 
 NEEDS_HELD = frozenset({ActionKind.PLACE, ActionKind.INSERT, ActionKind.POUR})
 NEEDS_DESTINATION = frozenset({ActionKind.PLACE, ActionKind.INSERT})
 # Verbs whose object is a container: "Open the lid of the tank and fill it" fills the tank.
 FILLS_CONTAINERS = frozenset({ActionKind.FILL, ActionKind.POUR})
+# Verbs whose object may be a substance (water, descaler, crumbs); the others handle things,
+# so their pronoun passes over a substance mentioned since ("Tip the water down the sink and
+# push it back": the tank).
+TAKES_SUBSTANCES = frozenset("""pour drain empty tip discard boil heat warm cool stir let add use
+    dilute mix measure flush sprinkle spray apply spread squeeze wipe mop soak blot dab top
+    refill change dispose throw dissolve shake remove collect catch froth serve
+    dispense give drink feed offer""".split())
 NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
                 "eight": 8, "nine": 9, "ten": 10}
 TIMES_WORDS = {"once": 1, "twice": 2, "thrice": 3}
@@ -108,25 +115,35 @@ class _Discourse:
         self.referents.append(referent)
 
     def resolve(self, pronoun: str, at: tuple[int, int], kind: ActionKind,
-                exclude: Sequence[ObjectRef] = (), as_place: bool = False) -> tuple[ObjectRef, ...]:
+                exclude: Sequence[ObjectRef] = (), as_place: bool = False,
+                things_only: bool = False) -> tuple[ObjectRef, ...]:
         """What `pronoun` at `at` refers to: the latest referent before it whose number fits
         ("them" a group or a plural; "it" one thing), not one of `exclude` (an object is not
         its own location). The object of a verb refers back to an object rather than a place
         ("Fit the lid on the jar and press it down": the lid); a pronoun in a location, to
-        either ("Pour water into the bowl and squeeze a lemon into it"). A verb that fills
-        containers takes the whole a part belongs to."""
+        either ("Pour water into the bowl and squeeze a lemon into it"). With `things_only`
+        (a verb that handles things), a substance is passed over when a thing fits. A verb that
+        fills containers takes the whole a part belongs to, and every verb the whole of a mere
+        region ("the outside of the wand")."""
         plural = pronoun in PLURAL_PRONOUNS
         earlier = sorted((r for r in self.referents if r.where < at
                           and not any(o in exclude for o in r.objects)),
                          key=lambda r: r.where, reverse=True)
         fitting = ([r for r in earlier if r.plural == plural and (as_place or not r.place)]
                    or [r for r in earlier if r.plural == plural] or earlier)
+        if things_only:
+            fitting = [r for r in fitting if not _is_substance(r)] or fitting
         if not fitting:
             return ()
         chosen = fitting[0]
-        if kind in FILLS_CONTAINERS and chosen.whole is not None:
+        if chosen.whole is not None and (kind in FILLS_CONTAINERS
+                                         or all(o.head in SURFACE_PARTS for o in chosen.objects)):
             return (chosen.whole,)
         return chosen.objects
+
+
+def _is_substance(referent: _Referent) -> bool:
+    return all(o.head in SUBSTANCES for o in referent.objects)
 
 
 # -- the records of one sentence -------------------------------------------------------------
@@ -295,11 +312,12 @@ class _PlanBuilder:
                                          place))
 
     def _resolve(self, phrase: NounPhrase, at: tuple[int, int], kind: ActionKind, sent,
-                 exclude: Sequence[ObjectRef] = (), as_place: bool = False
-                 ) -> tuple[ObjectRef, ...]:
+                 exclude: Sequence[ObjectRef] = (), as_place: bool = False,
+                 things_only: bool = False) -> tuple[ObjectRef, ...]:
         if phrase.object.head not in PRONOUNS:
             return (phrase.object,)
-        found = self.discourse.resolve(phrase.object.head, at, kind, exclude, as_place)
+        found = self.discourse.resolve(phrase.object.head, at, kind, exclude, as_place,
+                                       things_only)
         if not found:
             self.diagnostics.append(Diagnostic(
                 "error", f"'{phrase.object.text}' refers to an object never introduced before",
@@ -344,7 +362,9 @@ class _PlanBuilder:
         obj_span = _field(rec, "object")
         phrases = self.phrases(obj_span) if obj_span else ()
         at = (sent.index, obj_span.first_leaf if obj_span else verb.first_leaf)
-        objects = [o for p in phrases for o in self._resolve(p, at, kind, sent)]
+        things_only = kind is not ActionKind.POUR and lemma not in TAKES_SUBSTANCES
+        objects = [o for p in phrases for o in self._resolve(p, at, kind, sent,
+                                                             things_only=things_only)]
         location_record = records.locations.get(rec.anchor.node)
         location = self._location(location_record, sent, at, objects)
         spans = [s for s in (verb, particle, obj_span,

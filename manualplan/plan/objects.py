@@ -37,6 +37,16 @@ PRONOUNS = frozenset({"it", "them", "this", "that", "these", "those", "one"})
 # How the tokenizer writes brackets (they name nothing either).
 BRACKET_TOKENS = frozenset({"-LRB-", "-RRB-", "-LSB-", "-RSB-", "-LCB-", "-RCB-"})
 PLURAL_PRONOUNS = frozenset({"them", "these", "those"})
+# Regions of a thing rather than things one handles: "Clean the outside of the wand, then
+# point it at the tray" points the wand.
+SURFACE_PARTS = frozenset("""outside inside exterior interior surface surfaces underside
+    side sides rest edge edges rim""".split())
+# Stuff rather than things: a pronoun after "shake off the excess water, then leave it to dry"
+# leaves the filter, not the water (see `_Discourse.resolve` in the compiler).
+SUBSTANCES = frozenset("""water vinegar descaler solution detergent soap oil milk juice coffee
+    tea fat grease liquid liquids mixture residue limescale scale steam dust fluff powder salt
+    sugar flour froth bleach softener acid soda cleaner residues crumbs condensation
+    moisture""".split())
 
 
 @dataclass(frozen=True)

@@ -274,6 +274,30 @@ def test_them_refers_to_a_group(compile_trees):
     assert steps(plan)[2:] == [("rinse", "grid"), ("rinse", "tray")]
 
 
+def test_a_pronoun_refers_to_the_whole_of_a_mere_region(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Dry) (NP (NP (DT the) (NN outside)) (PP (IN of) "
+                         "(NP (DT the) (NN jug))))) (. .)))",
+                         "(ROOT (S (VP (VB Stand) (NP (PRP it)) (PP (IN on) (NP (DT the) (NN base)))) (. .)))")
+    assert steps(plan) == [("dry", "outside"), ("stand", "jug")]
+
+
+def test_a_verb_that_handles_things_passes_over_a_substance(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Take) (PRT (RP out)) (NP (DT the) (NN reservoir))) (. .)))",
+                         "(ROOT (S (VP (VP (VB Pour) (PRT (RP away)) (NP (DT the) (NN water))) (CC and) "
+                         "(VP (VB refit) (NP (PRP it)))) (. .)))",
+                         "(ROOT (S (NP (DT The) (NN descaler)) (VP (VBZ is) (ADJP (JJ corrosive))) (. .)))",
+                         "(ROOT (S (ADVP (RB Never)) (VP (VB drink) (NP (PRP it))) (. .)))")
+    assert steps(plan) == [("take out", "reservoir"), ("pour away", "water"), ("refit", "reservoir")]
+    assert forbidden(plan) == [("drink", "descaler")]
+
+
+def test_a_question_introduces_what_it_asks_about(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Check) (NP (DT the) (NN hose))) (. .)))",
+                         "(ROOT (SQ (VBZ Is) (NP (DT the) (NN bag)) (ADJP (JJ full)) (. ?)))",
+                         "(ROOT (S (VP (VB Replace) (NP (PRP it))) (. .)))")
+    assert steps(plan) == [("check", "hose"), ("replace", "bag")]
+
+
 # -- fronted adverbials -------------------------------------------------------------------------
 
 def test_fronted_noun_adverbial_is_not_a_subject(compile_trees):
