@@ -366,7 +366,8 @@ class _PlanBuilder:
         objects = [o for p in phrases for o in self._resolve(p, at, kind, sent,
                                                              things_only=things_only)]
         location_record = records.locations.get(rec.anchor.node)
-        location = self._location(location_record, sent, at, objects)
+        locations = self._locations(location_record, sent, at, objects)
+        location = locations[0] if locations else None
         spans = [s for s in (verb, particle, obj_span,
                              _field(location_record, "place") if location_record else None)
                  if s is not None]
@@ -375,28 +376,37 @@ class _PlanBuilder:
                       span=_char_span(spans, sent), label=sent.label,
                       mood=Mood.PASSIVE if _field(rec, "mood") == "passive" else Mood.IMPERATIVE)
         base = self._apply_modifiers(base, verb.first_leaf, records.modifiers, sent, at, objects)
-        drafts = [replace(base, object=obj) for obj in objects] or [base]
-        if location is not None and location_record is not None:
+        # Coordinated objects distribute; coordinated places only in a prohibition: "Never use
+        # it in the bath or the shower" forbids both, "Empty it into the bin or a caddy" is one
+        # step, to either place.
+        places = locations if base.negated and locations else (location,)
+        drafts = [replace(base, object=obj, location=loc)
+                  for obj in (objects or [None]) for loc in places]
+        if locations and location_record is not None:
             self._mention(sent.index, _field(location_record, "place"),
-                          resolved=(location.object,), place=True)
+                          resolved=tuple(loc.object for loc in locations), place=True)
         return drafts
 
-    def _location(self, record, sent, at, objects) -> Location | None:
+    def _locations(self, record, sent, at, objects) -> tuple[Location, ...]:
         if record is None:
-            return None
+            return ()
         relation = [r for r in (_field(record, "relation"), _field(record, "relation2")) if r]
-        return self._place(_field(record, "place"), relation, sent, at, objects)
+        return self._places(_field(record, "place"), relation, sent, at, objects)
 
-    def _place(self, place, relation, sent, at, objects, default_relation: str = "at"):
-        """The location `relation` (the spans of its words) `place`, a pronoun there
-        resolved (never to one of the step's own `objects`)."""
+    def _places(self, place, relation, sent, at, objects, default_relation: str = "at"
+                ) -> tuple[Location, ...]:
+        """The locations `relation` (the spans of its words) `place`: one per place the NP
+        names ("in the bath or the shower"), a pronoun there resolved to the one place it
+        refers to (never to one of the step's own `objects`)."""
         phrases = self.phrases(place) if place else ()
-        if not phrases:
-            return None
-        found = self._resolve(phrases[0], (at[0], place.first_leaf), ActionKind.OTHER, sent,
-                              exclude=objects, as_place=True)
         rel = " ".join(w.lower() for r in relation for w in r.words) or default_relation
-        return Location(rel, found[0])
+        found: list[ObjectRef] = []
+        for phrase in phrases:
+            resolved = self._resolve(phrase, (at[0], place.first_leaf), ActionKind.OTHER, sent,
+                                     exclude=objects, as_place=True)
+            if resolved[0] not in found:
+                found.append(resolved[0])
+        return tuple(Location(rel, o) for o in found)
 
     def _apply_modifiers(self, draft: _Draft, leaf: int, modifiers, sent, at, objects) -> _Draft:
         changes: dict = {}
@@ -413,8 +423,8 @@ class _PlanBuilder:
             elif kind == "contrast":
                 default = draft.location.relation if draft.location else "at"
                 relation = [r for r in (_field(mod, "relation"),) if r]
-                changes["contrast"] = self._place(_field(mod, "place"), relation, sent, at,
-                                                  objects, default)
+                places = self._places(_field(mod, "place"), relation, sent, at, objects, default)
+                changes["contrast"] = places[0] if places else None
             elif kind == "modal" and draft.mood is Mood.IMPERATIVE:
                 changes["mood"] = Mood.MODAL
             elif kind == "times" and phrase is not None:

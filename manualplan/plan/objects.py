@@ -37,6 +37,8 @@ PRONOUNS = frozenset({"it", "them", "this", "that", "these", "those", "one"})
 # How the tokenizer writes brackets (they name nothing either).
 BRACKET_TOKENS = frozenset({"-LRB-", "-RRB-", "-LSB-", "-RSB-", "-LCB-", "-RCB-"})
 PLURAL_PRONOUNS = frozenset({"them", "these", "those"})
+# "Do not repair the appliance yourself": an emphatic reflexive names no object of its own.
+REFLEXIVES = frozenset({"yourself", "yourselves", "itself", "themselves", "oneself"})
 # Regions of a thing rather than things one handles: "Clean the outside of the wand, then
 # point it at the tray" points the wand.
 SURFACE_PARTS = frozenset("""outside inside exterior interior surface surfaces underside
@@ -83,7 +85,8 @@ def noun_phrases(words: Sequence[str], tags: Sequence[str]) -> tuple[NounPhrase,
     """The objects an NP names, in text order; () if it holds no noun (or pronoun)."""
     # A symbol the parser tagged as a noun ("Press < and > keys") names nothing, nor is it part
     # of a name (a tag no set here holds).
-    tags = tuple(t if t in KEPT_PUNCTUATION or not is_symbol(w) else "-SYMBOL-"
+    tags = tuple("PRP" if w.lower() in REFLEXIVES
+                 else t if t in KEPT_PUNCTUATION or not is_symbol(w) else "-SYMBOL-"
                  for w, t in zip(words, tags))
     end = _main_part_end(tags)
     if end == 0:

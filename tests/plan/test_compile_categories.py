@@ -104,6 +104,55 @@ def test_avoid_ing_forbids_the_gerunds_action(compile_trees):
     assert plan.steps == () and forbidden(plan) == [("scratch", "coating")]
 
 
+def test_never_after_a_semicolon_the_parser_left_behind_negates_the_next_verb(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Keep) (NP (DT the) (NN heater)) (ADVP (RB away) (PP (IN from) "
+                         "(NP (NP (NNS curtains)) (: ;) (ADVP (RB never))))) (S (VP (VB cover) (NP (PRP it))))) (. .)))")
+    assert steps(plan) == [("keep", "heater")]
+    assert (plan.steps[0].location.relation, plan.steps[0].location.object.head) == (
+        "away from", "curtains")
+    assert forbidden(plan) == [("cover", "heater")]
+
+
+def test_a_prohibition_conjunct_inside_a_purpose_or_small_clause_is_freed(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Use) (NP (DT the) (NN brush)) (S (VP (TO to) (VP (VP (VB loosen) "
+                         "(NP (NN scale))) (, ,) (CC and) (ADVP (RB never)) (VP (VB scrape) (PP (IN with) "
+                         "(NP (NN metal)))))))) (. .)))",
+                         "(ROOT (S (VP (VB Let) (S (NP (DT the) (NNS filters)) (VP (VP (VB drip) (ADJP (JJ dry))) "
+                         "(: ;) (VP (VB do) (RB not) (VP (VB heat) (NP (PRP them))))))) (. .)))")
+    assert steps(plan) == [("use", "brush"), ("let", "filters")]
+    assert forbidden(plan) == [("scrape", None), ("heat", "filters")]
+
+
+def test_negation_in_capitals_the_tagger_misread_still_forbids(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Do) (NP (NNP NOT)) (S (VP (VB stack) (NP (DT the) (NNS trays))))) (. .)))")
+    assert steps(plan) == [] and forbidden(plan) == [("stack", "trays")]
+
+
+def test_it_is_important_not_to_is_a_prohibition_and_attempt_to_gives_its_verb(compile_trees):
+    plan = compile_trees("(ROOT (S (NP (PRP It)) (VP (VBZ is) (ADJP (JJ essential) (S (RB not) (VP (TO to) "
+                         "(VP (VB cover) (NP (DT the) (NNS vents))))))) (. .)))",
+                         "(ROOT (S (VP (VB Do) (RB not) (VP (VB attempt) (S (VP (TO to) (VP (VB open) "
+                         "(NP (DT the) (NN casing) (NN yourself))))))) (. .)))")
+    assert forbidden(plan) == [("cover", "vents"), ("open", "casing")]
+
+
+def test_coordinated_places_in_a_prohibition_forbid_each_but_a_step_goes_to_one(compile_trees):
+    plan = compile_trees("(ROOT (S (ADVP (RB Never)) (VP (VB use) (PP (IN in) (NP (NN bathroom) (CC or) "
+                         "(NN sauna)))) (. .)))",
+                         "(ROOT (S (VP (VB Tip) (NP (DT the) (NNS crumbs)) (PP (IN into) (NP (DT a) (NN bin) "
+                         "(CC or) (DT a) (NN caddy)))) (. .)))")
+    assert [(c.action, c.location.object.head) for c in plan.constraints] == [
+        ("use", "bathroom"), ("use", "sauna")]
+    (tip,) = [s for s in plan.steps if not s.implied]
+    assert tip.location.object.head == "bin"
+
+
+def test_a_label_word_before_a_colon_is_no_step(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VP (VB NOTE)) (: :) (VP (ADVP (RB never)) (VB wash) (NP (DT the) "
+                         "(NN lid)))) (. .)))")
+    assert steps(plan) == [] and forbidden(plan) == [("wash", "lid")]
+
+
 # -- statements that look like clauses ---------------------------------------------------------
 
 def test_gerund_subject_is_a_caution_not_a_step(compile_trees):
