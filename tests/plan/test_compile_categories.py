@@ -167,6 +167,21 @@ def test_noun_subject_statement_is_a_description(compile_trees):
     assert not any("no step found" in d.message for d in plan.diagnostics)
 
 
+def test_what_the_reader_will_notice_is_no_step_but_what_they_will_need_to_do_is(compile_trees):
+    plan = compile_trees("(ROOT (S (NP (PRP You)) (VP (MD 'll) (VP (VB hear) (NP (DT a) (NN click)))) (. .)))",
+                         "(ROOT (S (NP (PRP You)) (VP (MD will) (VP (VB need) (S (VP (TO to) (VP (VB loosen) "
+                         "(NP (DT the) (NN nut))))))) (. .)))")
+    assert steps(plan) == [("loosen", "nut")]
+    assert plan.sentences[0].why_no_step in ("description", "caution")
+
+
+def test_a_topic_before_a_colon_is_no_step_and_the_object_of_the_verbs_after_it(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VP (VB Grease) (NP (NN cup))) (: :) (VP (VB rinse) (PP (IN under) "
+                         "(NP (DT the) (NN tap))))) (. .)))")
+    assert steps(plan) == [("rinse", "cup")]
+    assert [m.lower() for m in plan.steps[0].object.modifiers] == ["grease"]
+
+
 # -- instructions that are not imperatives -----------------------------------------------------
 
 def test_modal_instruction_is_a_step_marked_modal(compile_trees):
