@@ -22,6 +22,32 @@ def test_telegraphic_series_takes_the_dropped_object_from_the_conjunct_before(co
     assert steps(plan) == [("lift", "jug"), ("tip", "jug")]
 
 
+def test_a_series_whose_first_conjunct_is_a_clause_of_its_own_shares_its_object(compile_trees):
+    plan = compile_trees("(ROOT (S (S (VP (VB Rinse) (NP (DT the) (NNS blades)))) (, ,) (VP (VB let) "
+                         "(S (VP (VB dry)))) (. .)))",
+                         "(ROOT (S (VP (VB Pour) (NP (NN cleaner)) (PP (IN into) (NP (NN tank))) (, ,) "
+                         "(VB leave) (NP (CD 10) (NN min))) (. .)))")
+    assert steps(plan) == [("rinse", "blades"), ("let", "blades"), ("pour", "cleaner"),
+                           ("leave", "cleaner")]
+
+
+def test_the_bare_predicate_of_let_is_no_step(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Let) (S (VP (VB cool) (PP (IN before) (S (VP (VBG refitting))))))) (. .)))")
+    assert steps(plan) == [("let", None)]
+
+
+def test_an_adjective_starting_a_card_line_is_no_verb(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VP (VB Press) (ADVP (RB twice))) (: :) (VP (VB strong) (NP (NN jet)))) (. .)))")
+    assert steps(plan) == [("press", None)]
+
+
+def test_a_past_tag_after_a_fronted_adverbial_is_the_imperative(compile_trees):
+    plan = compile_trees("(ROOT (S (NP (NP (DT The) (JJ next) (NN morning)) (, ,)) (VP (VP (VBD set) "
+                         "(NP (DT the) (NN bowl)) (PP (IN on) (NP (DT the) (NN base)))) (CC and) (VP (VB lock) "
+                         "(NP (PRP it)))) (. .)))")
+    assert steps(plan) == [("set", "bowl"), ("lock", "bowl")]
+
+
 def test_a_word_the_tagger_took_for_a_verb_or_noun_is_no_action_nor_head(compile_trees):
     plan = compile_trees("(ROOT (S (VP (VB Instead)) (, ,) (VP (VB dry) (NP (NN mug) (NN right))) (. .)))")
     assert steps(plan) == [("dry", "mug")]
