@@ -22,6 +22,8 @@ IRREGULAR = {
     "given": "give", "gone": "go", "done": "do", "made": "make", "run": "run", "ran": "run",
     "got": "get", "gotten": "get", "found": "find", "stored": "store", "undone": "undo",
     "rewound": "rewind", "unwound": "unwind", "refitted": "refit", "fitted": "fit",
+    "bent": "bend", "spilt": "spill", "fallen": "fall", "fell": "fall", "lit": "light",
+    "sent": "send", "spread": "spread", "let": "let", "hit": "hit", "knocked": "knock",
 }
 # Inflected tags and the endings they carry.
 _ENDINGS = {"VBN": ("ed",), "VBD": ("ed",), "VBG": ("ing",), "VBZ": ("es", "s")}

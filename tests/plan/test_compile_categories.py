@@ -179,6 +179,34 @@ def test_a_label_word_before_a_colon_is_no_step(compile_trees):
     assert steps(plan) == [] and forbidden(plan) == [("wash", "lid")]
 
 
+def test_avoid_and_refrain_from_forbid_the_gerund_even_when_tagged_a_noun(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Avoid) (NP (NN splashing) (NN water)) (PP (IN on) (NP (DT the) "
+                         "(NN display)))) (. .)))",
+                         "(ROOT (S (VP (VB Refrain) (PP (IN from) (S (VP (VBG opening) (NP (DT the) "
+                         "(NN door)))))) (. .)))")
+    assert steps(plan) == []
+    assert forbidden(plan) == [("splash", "water"), ("open", "door")]
+
+
+def test_each_participle_of_a_negated_passive_list_is_forbidden(compile_trees):
+    plan = compile_trees("(ROOT (S (NP (DT The) (NN cable)) (VP (MD must) (RB not) (VP (VB be) (VP (VBN bent) "
+                         "(, ,) (S (S (VP (VBN crushed))) (CC or) (S (VP (VBN knotted))))))) (. .)))")
+    assert forbidden(plan) == [("bend", "cable"), ("crush", "cable"), ("knot", "cable")]
+
+
+def test_a_past_tag_with_no_subject_is_the_imperative(compile_trees):
+    plan = compile_trees("(ROOT (S (ADVP (RB Never)) (, ,) (ADVP (RB ever)) (VP (VBD put) (NP (DT the) "
+                         "(NN base)) (PP (IN in) (NP (NN water)))) (. .)))")
+    assert forbidden(plan) == [("put", "base")]
+
+
+def test_a_never_conjunct_does_not_take_the_steps_object(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VP (VB Keep) (NP (NNS hands)) (ADVP (RB clear))) (: ;) (VP (ADVP "
+                         "(RB never)) (VB reach) (PP (IN into) (NP (DT the) (NN chute))))) (. .)))")
+    assert steps(plan) == [("keep", "hands")]
+    assert forbidden(plan) == [("reach", None)]
+
+
 # -- statements that look like clauses ---------------------------------------------------------
 
 def test_gerund_subject_is_a_caution_not_a_step(compile_trees):
