@@ -59,6 +59,7 @@ TIMES_WORDS = {"once": 1, "twice": 2, "thrice": 3}
 MODIFIER_TYPES = frozenset({"negation", "contrast", "modal", "times", "condition", "until"})
 # When a sentence gives no step for several reasons, the one `--explain` names.
 ASIDE_PRIORITY = ("caution", "description", "question", "purpose", "heading")
+AFTER_THE_SENTENCE = 1_000_000     # a word position past any sentence's last word
 COPULAS = frozenset({"is", "are", "'s", "'re", "be", "been", "stays", "remains"})
 
 
@@ -79,13 +80,26 @@ class SentenceInput:
     label_span: tuple[int, int] | None = None   # where that label is written
 
 
+@dataclass(frozen=True)
+class HeadingInput:
+    """A question heading ("How do I clean the filter?"), parsed and run through the rules: it
+    gives no step, only the things it mentions, for the pronouns of the answer under it."""
+
+    start: int                  # its offset in the text, to place it among the sentences
+    records: Sequence[object]
+
+
 def compile_plan(sentences: Sequence[SentenceInput], lexicon: VerbLexicon, *, source: str,
-                 title: str | None, parser: dict[str, str]) -> Plan:
+                 title: str | None, parser: dict[str, str],
+                 questions: Sequence[HeadingInput] = ()) -> Plan:
     """The plan of a document's sentences: their records made into steps, prohibitions and
-    checks, implied steps added (pick before place), pronouns resolved, and diagnostics where
-    the text leaves a gap."""
+    checks, implied steps added (pick before place), pronouns resolved (also to what the
+    `questions` heading them ask about), and diagnostics where the text leaves a gap."""
     builder = _PlanBuilder(lexicon)
+    pending = sorted(questions, key=lambda q: q.start)
     for sent in sentences:
+        while pending and pending[0].start < sent.span[0]:
+            builder.mention_question(pending.pop(0), before=sent.index)
         builder.add(sent)
     return builder.plan(source, title, parser)
 
@@ -131,8 +145,9 @@ class _Discourse:
                          key=lambda r: r.where, reverse=True)
         fitting = ([r for r in earlier if r.plural == plural and (as_place or not r.place)]
                    or [r for r in earlier if r.plural == plural] or earlier)
-        if things_only:
-            fitting = [r for r in fitting if not _is_substance(r)] or fitting
+        if things_only:     # a thing from this sentence or the one before, if there is one
+            fitting = [r for r in fitting if not _is_substance(r)
+                       and r.where[0] >= at[0] - 1] or fitting
         if not fitting:
             return ()
         chosen = fitting[0]
@@ -297,6 +312,20 @@ class _PlanBuilder:
                                        label=sent.label, why_no_step=why))
 
     # -- mentions and pronouns
+
+    def mention_question(self, question: HeadingInput, before: int) -> None:
+        """What a question heading mentions, as mentioned just before sentence `before`."""
+        for rec in question.records:
+            if _type(rec) == "mention":
+                span = _field(rec, "mention")
+                phrases = self.phrases(span)
+                objects = tuple(p.object for p in phrases)
+                if objects and not any(o.head in PRONOUNS for o in objects):
+                    plural = len(objects) > 1 or phrases[0].plural
+                    whole = phrases[0].whole if len(phrases) == 1 else None
+                    # Placed after every word of the sentence before it, in its own order.
+                    where = (before - 1, AFTER_THE_SENTENCE + span.last_leaf)
+                    self.discourse.mention(_Referent(where, objects, plural, whole))
 
     def _mention(self, sentence: int, span, *, resolved: tuple[ObjectRef, ...] = (),
                  place: bool = False) -> None:

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from manualplan.plan.compiler import SentenceInput, compile_plan
+from manualplan.plan.compiler import HeadingInput, SentenceInput, compile_plan
 from manualplan.plan.lexicon import VerbLexicon, load_lexicon
 from manualplan.plan.model import Plan
 
@@ -64,8 +64,34 @@ def compile_text(text: str, source: str, *, rules, parser, cache=None,
         traces.append(SentenceTrace(sentence.index, sentence.text, item.tree, result.pruned,
                                     tuple(result.fired), tuple(result.records)))
     plan = compile_plan(inputs, lexicon, source=source, title=document.title,
-                        parser={"name": parser.name, "model": parser.model})
+                        parser={"name": parser.name, "model": parser.model},
+                        questions=_question_headings(document, rules, parser, cache))
     return CompileOutcome(plan, tuple(traces))
+
+
+def _question_headings(document, rules, parser, cache) -> tuple[HeadingInput, ...]:
+    """The rules' records of the questions that head a FAQ's answers ("Can I wash the lid?"
+    over "Yes, wash it by hand."): never steps, but what they ask about is what the answer's
+    pronouns refer to."""
+    from manualplan.parse.frontend import parse_tokens
+    from manualplan.text.normalize import shadow
+    from manualplan.text.tokenize import tokenize
+
+    spans = [h.span for h in document.headings]
+    if document.title_span is not None:
+        spans.insert(0, document.title_span)
+    spans = [sp for sp in spans if document.text[sp[0]:sp[1]].rstrip().endswith("?")]
+    if not spans:
+        return ()
+    shade = shadow(document.text)
+    out = []
+    for start, end in spans:
+        words = tuple(t.text for t in tokenize(document.text, shade, start, end))
+        outcome = cache.get(parser.name, parser.model, words) if cache is not None else None
+        if outcome is None:
+            outcome = parse_tokens(parser, words)
+        out.append(HeadingInput(start, rules.run(outcome.tree, trace=False).records))
+    return tuple(out)
 
 
 def lexicon_path_for(rules: str | Path | None, lexicon: str | Path | None = None) -> Path:

@@ -207,6 +207,19 @@ def test_a_never_conjunct_does_not_take_the_steps_object(compile_trees):
     assert forbidden(plan) == [("reach", None)]
 
 
+def test_never_before_a_semicolon_negates_only_the_first_conjunct(compile_trees):
+    plan = compile_trees("(ROOT (S (ADVP (RB Never)) (VP (VP (VB pour) (NP (NN water)) (PP (IN into) (NP (DT the) "
+                         "(NN vent)))) (: ;) (VP (VB pour) (NP (PRP it)) (PP (IN into) (NP (DT the) (NN tank))))) (. .)))")
+    assert forbidden(plan) == [("pour", "water")]
+    assert steps(plan) == [("pour", "water")]
+    assert plan.steps[-1].location.object.head == "tank"
+
+
+def test_dont_forget_a_thing_forbids_nothing(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Do) (RB n't) (VP (VB forget) (NP (DT the) (NN seal)))) (. .)))")
+    assert forbidden(plan) == [] and steps(plan) == []
+
+
 # -- statements that look like clauses ---------------------------------------------------------
 
 def test_gerund_subject_is_a_caution_not_a_step(compile_trees):
@@ -414,6 +427,13 @@ def test_a_question_introduces_what_it_asks_about(compile_trees):
                          "(ROOT (SQ (VBZ Is) (NP (DT the) (NN bag)) (ADJP (JJ full)) (. ?)))",
                          "(ROOT (S (VP (VB Replace) (NP (PRP it))) (. .)))")
     assert steps(plan) == [("check", "hose"), ("replace", "bag")]
+
+
+def test_what_a_purpose_clause_makes_is_what_the_next_pronoun_refers_to(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VP (VB Stir) (NP (NN salt)) (PP (IN into) (NP (NN water))) (S (VP (TO to) "
+                         "(VP (VB make) (NP (DT a) (NN brine)))))) (CC and) (VP (VB soak) (NP (DT the) (NN cloth)) "
+                         "(PP (IN in) (NP (PRP it))))) (. .)))")
+    assert plan.steps[-1].location.object.head == "brine"
 
 
 # -- fronted adverbials -------------------------------------------------------------------------
