@@ -220,6 +220,32 @@ def test_dont_forget_a_thing_forbids_nothing(compile_trees):
     assert forbidden(plan) == [] and steps(plan) == []
 
 
+def test_an_aside_between_do_not_and_its_verb_keeps_the_prohibition(compile_trees):
+    plan = compile_trees("(ROOT (S (S (VP (VBP Do) (ADVP (RB not)) (, ,) (PP (IN under) (NP (DT any) "
+                         "(NNS circumstances))))) (, ,) (VP (VB remove) (NP (DT the) (NN grille))) (. .)))")
+    assert steps(plan) == [] and forbidden(plan) == [("remove", "grille")]
+
+
+def test_make_sure_you_do_not_is_a_prohibition_not_a_check(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Make) (ADJP (JJ sure) (SBAR (S (NP (PRP you)) (VP (VBP do) (RB not) "
+                         "(VP (VB block) (NP (DT the) (NN vent)))))))) (. .)))")
+    assert forbidden(plan) == [("block", "vent")] and plan.checks == ()
+
+
+def test_is_not_to_be_used_is_a_passive_prohibition(compile_trees):
+    plan = compile_trees("(ROOT (S (NP (DT The) (NN jug)) (VP (VBZ is) (RB not) (S (VP (TO to) (VP (VB be) "
+                         "(VP (VBN placed) (PP (IN on) (NP (DT a) (NN hob)))))))) (. .)))")
+    assert forbidden(plan) == [("place", "jug")]
+
+
+def test_moving_parts_is_an_object_and_past_a_place(compile_trees):
+    plan = compile_trees("(ROOT (S (ADVP (RB Never)) (VP (VB touch) (S (VP (VBG rotating) (NP (NNS blades))))) (. .)))",
+                         "(ROOT (S (ADVP (RB Never)) (VP (VB fill) (NP (NN past)) (NP (DT the) (NN mark))) (. .)))")
+    assert forbidden(plan) == [("touch", "blades"), ("fill", None)]
+    assert (plan.constraints[1].location.relation, plan.constraints[1].location.object.head) == (
+        "past", "mark")
+
+
 # -- statements that look like clauses ---------------------------------------------------------
 
 def test_gerund_subject_is_a_caution_not_a_step(compile_trees):
