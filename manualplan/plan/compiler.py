@@ -12,9 +12,13 @@ Record types the shipped rules emit (rules/30-extract.rules, rules/40-attach.rul
 - `location`  vp, relation, relation2?, place       the first one of a VP is its actions' location
                                                    ("out" + "of": a relation of two words)
 - `negation`  scope: the negated phrase; the actions inside become prohibitions
-- `contrast`  scope, place, relation?               "…, never (into) an extension lead": the
+- `contrast`  scope, place, relation?, outer?       "…, never (into) an extension lead": the
                                                    actions inside are steps *and* prohibitions
-                                                   with that place as their location
+                                                   with that place as their location (`outer`:
+                                                   the relation of the PP the place is inside,
+                                                   "with a cloth, not a pad"); with neither a
+                                                   relation nor a step location, the place is
+                                                   the forbidden object ("…, never a lead")
 - `modal`     scope: what a reader-subject clause says to do ("You should …"): mood modal
 - `times`     scope, phrase ("once", "three times")   applies to the actions inside the scope
 - `condition` scope, clause ("If/When …")             applies to the actions inside the scope
@@ -215,7 +219,8 @@ class _Draft:
     condition: Condition | None = None
     until: Condition | None = None
     negated: bool = False
-    contrast: Location | None = None     # also forbidden there (`contrast` record)
+    contrast: tuple[Location, ...] = ()  # also forbidden there (`contrast` record)
+    contrast_object: ObjectRef | None = None   # also forbidden on that ("…, never a lead")
     label: str | None = None
 
     def to_step(self, step_id: str) -> Step:
@@ -224,8 +229,8 @@ class _Draft:
                     condition=self.condition, until=self.until, implied=False, rule=self.rule,
                     mood=self.mood, span=self.span, label=self.label)
 
-    def to_constraint(self, location: Location | None) -> Constraint:
-        return Constraint(self.sentence, "forbid", self.action, self.object, self.rule,
+    def to_constraint(self, location: Location | None, obj: ObjectRef | None = None) -> Constraint:
+        return Constraint(self.sentence, "forbid", self.action, obj or self.object, self.rule,
                           location=location, mood=self.mood, span=self.span, label=self.label)
 
 
@@ -450,10 +455,16 @@ class _PlanBuilder:
             if kind == "negation":
                 changes["negated"] = True
             elif kind == "contrast":
+                # "plug it into a socket, never a lead": the bare NP is a place like the
+                # step's; "use the supplied charger, never a phone charger": with no place
+                # in the step, it is the other object.
                 default = draft.location.relation if draft.location else "at"
-                relation = [r for r in (_field(mod, "relation"),) if r]
+                relation = [r for r in (_field(mod, "relation") or _field(mod, "outer"),) if r]
                 places = self._places(_field(mod, "place"), relation, sent, at, objects, default)
-                changes["contrast"] = places[0] if places else None
+                if places and not relation and draft.location is None:
+                    changes["contrast_object"] = places[0].object
+                else:
+                    changes["contrast"] = places
             elif kind == "modal" and draft.mood is Mood.IMPERATIVE:
                 changes["mood"] = Mood.MODAL
             elif kind == "times" and phrase is not None:
@@ -470,8 +481,10 @@ class _PlanBuilder:
         if draft.negated:
             self.constraints.append(draft.to_constraint(draft.location))
             return
-        if draft.contrast is not None:
-            self.constraints.append(draft.to_constraint(draft.contrast))
+        for place in draft.contrast:     # "never on a table or shelf": each is forbidden
+            self.constraints.append(draft.to_constraint(place))
+        if draft.contrast_object is not None:
+            self.constraints.append(draft.to_constraint(None, draft.contrast_object))
         number = self.numbered[sent.index] = self.numbered.get(sent.index, 0) + 1
         step = draft.to_step(f"{sent.index}.{number}")
         if step.kind in NEEDS_HELD and step.object is not None and not self.held.has(step.object):

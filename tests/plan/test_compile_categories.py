@@ -246,6 +246,26 @@ def test_moving_parts_is_an_object_and_past_a_place(compile_trees):
         "past", "mark")
 
 
+def test_a_contrast_inside_the_phrase_it_contrasts_with(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Dry) (NP (DT the) (NN drum)) (PP (IN with) (NP (NP (DT a) (NN towel)) "
+                         "(, ,) (RB not) (NP (DT a) (NN heater))))) (. .)))",
+                         "(ROOT (S (VP (VP (VB Keep) (NP (DT the) (NN bottle)) (ADVP (RB upright))) (CC and) "
+                         "(VP (RB never) (PP (IN on) (NP (DT a) (NN radiator) (CC or) (DT a) (NN hob))))) (. .)))")
+    assert steps(plan) == [("dry", "drum"), ("keep", "bottle")]
+    assert [(c.action, c.object.head, c.location.relation, c.location.object.head)
+            for c in plan.constraints] == [("dry", "drum", "with", "heater"),
+                                           ("keep", "bottle", "on", "radiator"),
+                                           ("keep", "bottle", "on", "hob")]
+
+
+def test_a_contrasted_object_with_no_place_in_the_step_is_the_forbidden_object(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Use) (NP (RB only) (DT the) (VBN supplied) (NN adaptor)) (, ,) "
+                         "(ADVP (RB never)) (NP (DT a) (JJ universal) (NN adaptor))) (. .)))")
+    assert steps(plan) == [("use", "adaptor")]
+    (rule,) = plan.constraints
+    assert (rule.action, rule.location, rule.object.modifiers) == ("use", None, ("universal",))
+
+
 # -- statements that look like clauses ---------------------------------------------------------
 
 def test_gerund_subject_is_a_caution_not_a_step(compile_trees):
