@@ -48,6 +48,12 @@ def test_a_past_tag_after_a_fronted_adverbial_is_the_imperative(compile_trees):
     assert steps(plan) == [("set", "bowl"), ("lock", "bowl")]
 
 
+def test_a_then_conjunct_inside_the_waiting_clause_is_a_step_of_its_own(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Unplug) (, ,) (S (VP (VB let) (S (VP (VP (VB cool) (NP (CD 30) "
+                         "(NN min))) (, ,) (ADVP (RB then)) (VP (VB wipe))))))) (. .)))")
+    assert steps(plan) == [("unplug", None), ("let", None), ("wipe", None)]
+
+
 def test_a_word_the_tagger_took_for_a_verb_or_noun_is_no_action_nor_head(compile_trees):
     plan = compile_trees("(ROOT (S (VP (VB Instead)) (, ,) (VP (VB dry) (NP (NN mug) (NN right))) (. .)))")
     assert steps(plan) == [("dry", "mug")]
