@@ -24,7 +24,7 @@ from manualplan.text.model import Token
 
 # Marks that separate two pieces of a card's line ("Turn knob → mist starts", "A · B",
 # "cause | remedy"): each piece is a sentence of its own.
-SEPARATORS = frozenset("\u2192\u21d2\u27f6\u27f9\u21e8\u25b6\u25b8\u25ba\u2794\u279c\u27a1\u00b7\u2022|")
+SEPARATORS = frozenset("\u2192\u21d2\u27f6\u27f9\u21e8\u25b6\u25b8\u25ba\u00b7\u2022|")
 _FOOTNOTE_MARKS = frozenset("*\u2020\u2021")
 _SYMBOL_CATEGORIES = frozenset(("So", "Sm", "Co", "Cn"))
 # Symbols that carry meaning in an instruction ("60 °C", "~30 s", "< and > keys", "2 x 3").

@@ -276,7 +276,7 @@ def test_debris_is_dropped_and_symbols_read(sentence_words, text, expected):
 @pytest.mark.parametrize("text, expected", [
     ("Turn the knob \u2192 the lamp lights", ["Turn the knob", "the lamp lights"]),
     ("Rinse the lid \u00b7 Dry the base", ["Rinse the lid", "Dry the base"]),
-    ("Open the door \u25b8 lift out the rack \u2794 rinse it",
+    ("Open the door \u25b8 lift out the rack \u25b8 rinse it",
      ["Open the door", "lift out the rack", "rinse it"]),
     ("Unplug; wait for the fan to stop; remove the grille",
      ["Unplug;", "wait for the fan to stop;", "remove the grille"]),
