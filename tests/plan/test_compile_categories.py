@@ -530,3 +530,11 @@ def test_a_question_is_no_step(compile_trees):
 def test_a_verbless_line_is_a_heading(compile_trees):
     plan = compile_trees("(ROOT (NP (NN Cleaning) (CC and) (NN care)))")
     assert plan.sentences[0].why_no_step == "heading"
+
+
+def test_explain_says_why_fragments_and_attitudes_give_no_step(compile_trees):
+    plan = compile_trees("(ROOT (FRAG (NP (NN Lid)) (RB not) (VP (VBN locked))))",
+                         "(ROOT (S (VP (VB Do) (RB n't) (VP (VB worry))) (. .)))",
+                         "(ROOT (SINV (ADVP (RB Here)) (VP (VBZ 's)) (NP (PRP$ our) (NN method)) (. .)))")
+    assert steps(plan) == [] and forbidden(plan) == []
+    assert [s.why_no_step for s in plan.sentences] == ["description"] * 3
