@@ -538,3 +538,13 @@ def test_explain_says_why_fragments_and_attitudes_give_no_step(compile_trees):
                          "(ROOT (SINV (ADVP (RB Here)) (VP (VBZ 's)) (NP (PRP$ our) (NN method)) (. .)))")
     assert steps(plan) == [] and forbidden(plan) == []
     assert [s.why_no_step for s in plan.sentences] == ["description"] * 3
+
+
+def test_a_dropped_object_step_keeps_its_own_place(compile_trees):
+    plan = compile_trees("(ROOT (S (S (VP (VB Lift) (NP (DT the) (NN jug)))) (, ,) (VP (VB set) (PP (IN on) "
+                         "(NP (DT the) (NN stand)))) (. .)))",
+                         "(ROOT (S (VP (VB Wipe) (NP (DT the) (NN lid)) (, ,) (VB place) (PP (IN on) "
+                         "(NP (DT the) (NN tray)))) (. .)))")
+    assert steps(plan) == [("lift", "jug"), ("set", "jug"), ("wipe", "lid"), ("place", "lid")]
+    explicit = [s for s in plan.steps if not s.implied]
+    assert (explicit[1].location.object.head, explicit[3].location.object.head) == ("stand", "tray")
