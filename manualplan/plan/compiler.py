@@ -350,31 +350,26 @@ class _PlanBuilder:
     # -- mentions and pronouns
 
     def mention_question(self, question: HeadingInput, before: int) -> None:
-        """What a question heading mentions, as mentioned just before sentence `before`."""
+        """What a question heading mentions, as mentioned just before sentence `before`:
+        after every word of the sentence before it, in the question's own order."""
         for rec in question.records:
             if _type(rec) == "mention":
                 span = _field(rec, "mention")
-                phrases = self.phrases(span)
-                objects = tuple(p.object for p in phrases)
-                if objects and not any(o.head in PRONOUNS for o in objects):
-                    plural = len(objects) > 1 or phrases[0].plural
-                    whole = phrases[0].whole if len(phrases) == 1 else None
-                    # Placed after every word of the sentence before it, in its own order.
-                    where = (before - 1, AFTER_THE_SENTENCE + span.last_leaf)
-                    self.discourse.mention(_Referent(where, objects, plural, whole))
+                self._mention(before - 1, span, after=AFTER_THE_SENTENCE)
 
     def _mention(self, sentence: int, span, *, resolved: tuple[ObjectRef, ...] = (),
-                 place: bool = False) -> None:
+                 place: bool = False, after: int = 0) -> None:
         """Make what the NP `span` names (or, for a pronoun, the objects it was `resolved`
-        to) a referent for the pronouns after it."""
+        to) a referent for the pronouns after it (its position in `sentence` moved `after`
+        words on)."""
         phrases = self.phrases(span)
         objects = resolved or tuple(p.object for p in phrases)
         if not objects or any(o.head in PRONOUNS for o in objects):
             return
         plural = len(objects) > 1 or bool(phrases and phrases[0].plural)
         whole = phrases[0].whole if len(phrases) == 1 else None
-        self.discourse.mention(_Referent((sentence, span.last_leaf), objects, plural, whole,
-                                         place))
+        self.discourse.mention(_Referent((sentence, after + span.last_leaf), objects, plural,
+                                         whole, place))
 
     def _resolve(self, phrase: NounPhrase, at: tuple[int, int], kind: ActionKind, sent,
                  exclude: Sequence[ObjectRef] = (), as_place: bool = False,

@@ -115,9 +115,9 @@ def score_plan(name: str, plan: Plan, expected: dict, text: str | None = None) -
         check_expected=len(gold_checks),
         constraint_missing=tuple(sorted(map(expected_key, c_missing), key=str)),
         constraint_spurious=tuple(sorted(map(step_key, c_spurious), key=str)),
-        check_missing=tuple(sorted((_where(g), _head(g)) for g in k_missing)),
-        check_spurious=tuple(sorted((c.sentence, c.object.head if c.object else None)
-                                    for c in k_spurious)))
+        check_missing=tuple(sorted(((_where(g), _head(g)) for g in k_missing), key=str)),
+        check_spurious=tuple(sorted(((c.sentence, c.object.head if c.object else None)
+                                     for c in k_spurious), key=str)))
 
 
 class _LineIndex:

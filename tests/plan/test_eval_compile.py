@@ -80,6 +80,21 @@ def test_eval_compile_never_lists_the_misses_of_the_held_out_split(tmp_path, cap
     assert "heldout: misses not listed" in heldout
 
 
+def test_eval_compile_lists_the_prohibitions_and_checks_it_missed(tmp_path, capsys):
+    (tmp_path / "dev").mkdir()
+    (tmp_path / "dev" / "m.txt").write_text("Do not open the lid.\nTurn the knob.\n",
+                                            encoding="utf-8")
+    (tmp_path / "dev" / "m.expected.yaml").write_text(
+        "steps:\n  - {line: 2, action: turn, object: knob}\n"
+        "constraints:\n  - {line: 1, action: remove, object: lid}\n"
+        "checks:\n  - {line: 2, object: knob, state: off}\n", encoding="utf-8")
+    code, out, _ = run(["eval-compile", tmp_path, "--split", "dev", "-v"], capsys)
+    assert code == 0
+    assert "missing prohibition  line 1: remove lid" in out
+    assert "spurious prohibition sentence 1: open lid" in out
+    assert "missing check  line 2: knob" in out
+
+
 def test_a_label_the_expected_step_names_is_scored():
     from dataclasses import dataclass
 
