@@ -84,13 +84,17 @@ def _question_headings(document, rules, parser, cache) -> tuple[HeadingInput, ..
     if not spans:
         return ()
     shade = shadow(document.text)
-    out = []
+    out, fresh = [], []
     for start, end in spans:
         words = tuple(t.text for t in tokenize(document.text, shade, start, end))
         outcome = cache.get(parser.name, parser.model, words) if cache is not None else None
         if outcome is None:
             outcome = parse_tokens(parser, words)
+            if not outcome.fallback:
+                fresh.append((words, outcome))
         out.append(HeadingInput(start, rules.run(outcome.tree, trace=False).records))
+    if cache is not None and fresh:
+        cache.put_many(parser.name, parser.model, fresh)
     return tuple(out)
 
 
