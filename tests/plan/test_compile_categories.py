@@ -301,6 +301,15 @@ def test_a_topic_before_a_colon_is_no_step_and_the_object_of_the_verbs_after_it(
     assert [m.lower() for m in plan.steps[0].object.modifiers] == ["grease"]
 
 
+def test_an_instruction_inside_a_statement_is_freed(compile_trees):
+    plan = compile_trees("(ROOT (S (NP (JJ Steel) (NNS brushes)) (VP (VP (VBP are) (ADJP (JJ quick))) (, ,) (CC but) "
+                         "(VP (VBP avoid) (S (VP (VBG using) (NP (PRP them)))))) (. .)))",
+                         "(ROOT (S (NP (DT The) (NN blade)) (VP (VBZ turns) (ADJP (JJ fast)) (, ,) (SBAR (IN so) "
+                         "(S (NP (PRP you)) (VP (MD should) (RB n't) (VP (VB touch) (NP (PRP it))))))) (. .)))")
+    assert steps(plan) == []
+    assert forbidden(plan) == [("use", "brushes"), ("touch", "blade")]
+
+
 # -- instructions that are not imperatives -----------------------------------------------------
 
 def test_modal_instruction_is_a_step_marked_modal(compile_trees):
