@@ -12,9 +12,13 @@ Record types the shipped rules emit (rules/30-extract.rules, rules/40-attach.rul
 - `location`  vp, relation, relation2?, place       the first one of a VP is its actions' location
                                                    ("out" + "of": a relation of two words)
 - `negation`  scope: the negated phrase; the actions inside become prohibitions
-- `contrast`  scope, place, relation?               "…, never (into) an extension lead": the
+- `contrast`  scope, place, relation?, outer?       "…, never (into) an extension lead": the
                                                    actions inside are steps *and* prohibitions
-                                                   with that place as their location
+                                                   with that place as their location (`outer`:
+                                                   the relation of the PP the place is inside,
+                                                   "with a cloth, not a pad"); with neither a
+                                                   relation nor a step location, the place is
+                                                   the forbidden object ("…, never a lead")
 - `modal`     scope: what a reader-subject clause says to do ("You should …"): mood modal
 - `times`     scope, phrase ("once", "three times")   applies to the actions inside the scope
 - `condition` scope, clause ("If/When …")             applies to the actions inside the scope
@@ -40,19 +44,27 @@ from itertools import groupby
 from manualplan.plan.lexicon import VerbLexicon
 from manualplan.plan.model import (ActionKind, Check, Condition, Constraint, Diagnostic,
                                    Location, Mood, ObjectRef, Plan, SentenceInfo, Step)
-from manualplan.plan.objects import (PLURAL_PRONOUNS, PRONOUNS, NounPhrase, detokenize,
-                                     is_symbol, noun_phrases)
+from manualplan.plan.objects import (PLURAL_PRONOUNS, PRONOUNS, SUBSTANCES, SURFACE_PARTS,
+                                     NounPhrase, detokenize, is_symbol, noun_phrases)
 
 NEEDS_HELD = frozenset({ActionKind.PLACE, ActionKind.INSERT, ActionKind.POUR})
 NEEDS_DESTINATION = frozenset({ActionKind.PLACE, ActionKind.INSERT})
 # Verbs whose object is a container: "Open the lid of the tank and fill it" fills the tank.
 FILLS_CONTAINERS = frozenset({ActionKind.FILL, ActionKind.POUR})
+# Verbs whose object may be a substance (water, descaler, crumbs); the others handle things,
+# so their pronoun passes over a substance mentioned since ("Tip the water down the sink and
+# push it back": the tank).
+TAKES_SUBSTANCES = frozenset("""pour drain empty tip discard boil heat warm cool stir let add use
+    dilute mix measure flush sprinkle spray apply spread squeeze wipe mop soak blot dab top
+    refill change dispose throw dissolve shake remove collect catch froth serve
+    dispense give drink feed offer""".split())
 NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
                 "eight": 8, "nine": 9, "ten": 10}
 TIMES_WORDS = {"once": 1, "twice": 2, "thrice": 3}
 MODIFIER_TYPES = frozenset({"negation", "contrast", "modal", "times", "condition", "until"})
 # When a sentence gives no step for several reasons, the one `--explain` names.
 ASIDE_PRIORITY = ("caution", "description", "question", "purpose", "heading")
+AFTER_THE_SENTENCE = 1_000_000     # a word position past any sentence's last word
 COPULAS = frozenset({"is", "are", "'s", "'re", "be", "been", "stays", "remains"})
 
 
@@ -73,13 +85,26 @@ class SentenceInput:
     label_span: tuple[int, int] | None = None   # where that label is written
 
 
+@dataclass(frozen=True)
+class HeadingInput:
+    """A question heading ("How do I clean the filter?"), parsed and run through the rules: it
+    gives no step, only the things it mentions, for the pronouns of the answer under it."""
+
+    start: int                  # its offset in the text, to place it among the sentences
+    records: Sequence[object]
+
+
 def compile_plan(sentences: Sequence[SentenceInput], lexicon: VerbLexicon, *, source: str,
-                 title: str | None, parser: dict[str, str]) -> Plan:
+                 title: str | None, parser: dict[str, str],
+                 questions: Sequence[HeadingInput] = ()) -> Plan:
     """The plan of a document's sentences: their records made into steps, prohibitions and
-    checks, implied steps added (pick before place), pronouns resolved, and diagnostics where
-    the text leaves a gap."""
+    checks, implied steps added (pick before place), pronouns resolved (also to what the
+    `questions` heading them ask about), and diagnostics where the text leaves a gap."""
     builder = _PlanBuilder(lexicon)
+    pending = sorted(questions, key=lambda q: q.start)
     for sent in sentences:
+        while pending and pending[0].start < sent.span[0]:
+            builder.mention_question(pending.pop(0), before=sent.index)
         builder.add(sent)
     return builder.plan(source, title, parser)
 
@@ -130,31 +155,45 @@ class _Discourse:
             yield from self.at_position[where]
 
     def resolve(self, pronoun: str, at: tuple[int, int], kind: ActionKind,
-                exclude: Sequence[ObjectRef] = (), as_place: bool = False) -> tuple[ObjectRef, ...]:
+                exclude: Sequence[ObjectRef] = (), as_place: bool = False,
+                things_only: bool = False) -> tuple[ObjectRef, ...]:
         """What `pronoun` at `at` refers to: the latest referent before it whose number fits
         ("them" a group or a plural; "it" one thing), not one of `exclude` (an object is not
         its own location). The object of a verb refers back to an object rather than a place
         ("Fit the lid on the jar and press it down": the lid); a pronoun in a location, to
-        either ("Pour water into the bowl and squeeze a lemon into it"). A verb that fills
-        containers takes the whole a part belongs to."""
+        either ("Pour water into the bowl and squeeze a lemon into it"). With `things_only`
+        (a verb that handles things), a substance is passed over when a thing fits. A verb that
+        fills containers takes the whole a part belongs to, and every verb the whole of a mere
+        region ("the outside of the wand")."""
         plural = pronoun in PLURAL_PRONOUNS
-        same_number = latest = None
+        chosen = first_fit = same_number = latest = None
         for r in self._latest_first(at):
             if any(o in exclude for o in r.objects):
                 continue
-            if r.plural == plural:
-                if as_place or not r.place:
-                    chosen = r
-                    break
-                same_number = same_number or r
             latest = latest or r
-        else:
-            chosen = same_number or latest
+            if r.plural != plural:
+                continue
+            same_number = same_number or r
+            if not (as_place or not r.place):
+                continue
+            if things_only and _is_substance(r):
+                first_fit = first_fit or r      # it, unless a thing nearby fits too
+                continue
+            if first_fit is not None and r.where[0] < at[0] - 1:
+                break                           # no thing since the sentence before: the substance
+            chosen = r
+            break
+        chosen = chosen or first_fit or same_number or latest
         if chosen is None:
             return ()
-        if kind in FILLS_CONTAINERS and chosen.whole is not None:
+        if chosen.whole is not None and (kind in FILLS_CONTAINERS
+                                         or all(o.head in SURFACE_PARTS for o in chosen.objects)):
             return (chosen.whole,)
         return chosen.objects
+
+
+def _is_substance(referent: _Referent) -> bool:
+    return all(o.head in SUBSTANCES for o in referent.objects)
 
 
 # -- the records of one sentence -------------------------------------------------------------
@@ -211,7 +250,8 @@ class _Draft:
     condition: Condition | None = None
     until: Condition | None = None
     negated: bool = False
-    contrast: Location | None = None     # also forbidden there (`contrast` record)
+    contrast: tuple[Location, ...] = ()  # also forbidden there (`contrast` record)
+    contrast_object: ObjectRef | None = None   # also forbidden on that ("…, never a lead")
     label: str | None = None
 
     def to_step(self, step_id: str) -> Step:
@@ -220,8 +260,8 @@ class _Draft:
                     condition=self.condition, until=self.until, implied=False, rule=self.rule,
                     mood=self.mood, span=self.span, label=self.label)
 
-    def to_constraint(self, location: Location | None) -> Constraint:
-        return Constraint(self.sentence, "forbid", self.action, self.object, self.rule,
+    def to_constraint(self, location: Location | None, obj: ObjectRef | None = None) -> Constraint:
+        return Constraint(self.sentence, "forbid", self.action, obj or self.object, self.rule,
                           location=location, mood=self.mood, span=self.span, label=self.label)
 
 
@@ -309,25 +349,35 @@ class _PlanBuilder:
 
     # -- mentions and pronouns
 
+    def mention_question(self, question: HeadingInput, before: int) -> None:
+        """What a question heading mentions, as mentioned just before sentence `before`:
+        after every word of the sentence before it, in the question's own order."""
+        for rec in question.records:
+            if _type(rec) == "mention":
+                span = _field(rec, "mention")
+                self._mention(before - 1, span, after=AFTER_THE_SENTENCE)
+
     def _mention(self, sentence: int, span, *, resolved: tuple[ObjectRef, ...] = (),
-                 place: bool = False) -> None:
+                 place: bool = False, after: int = 0) -> None:
         """Make what the NP `span` names (or, for a pronoun, the objects it was `resolved`
-        to) a referent for the pronouns after it."""
+        to) a referent for the pronouns after it (its position in `sentence` moved `after`
+        words on)."""
         phrases = self.phrases(span)
         objects = resolved or tuple(p.object for p in phrases)
         if not objects or any(o.head in PRONOUNS for o in objects):
             return
         plural = len(objects) > 1 or bool(phrases and phrases[0].plural)
         whole = phrases[0].whole if len(phrases) == 1 else None
-        self.discourse.mention(_Referent((sentence, span.last_leaf), objects, plural, whole,
-                                         place))
+        self.discourse.mention(_Referent((sentence, after + span.last_leaf), objects, plural,
+                                         whole, place))
 
     def _resolve(self, phrase: NounPhrase, at: tuple[int, int], kind: ActionKind, sent,
-                 exclude: Sequence[ObjectRef] = (), as_place: bool = False
-                 ) -> tuple[ObjectRef, ...]:
+                 exclude: Sequence[ObjectRef] = (), as_place: bool = False,
+                 things_only: bool = False) -> tuple[ObjectRef, ...]:
         if phrase.object.head not in PRONOUNS:
             return (phrase.object,)
-        found = self.discourse.resolve(phrase.object.head, at, kind, exclude, as_place)
+        found = self.discourse.resolve(phrase.object.head, at, kind, exclude, as_place,
+                                       things_only)
         if not found:
             self.diagnostics.append(Diagnostic(
                 "error", f"'{phrase.object.text}' refers to an object never introduced before",
@@ -372,9 +422,12 @@ class _PlanBuilder:
         obj_span = _field(rec, "object")
         phrases = self.phrases(obj_span) if obj_span else ()
         at = (sent.index, obj_span.first_leaf if obj_span else verb.first_leaf)
-        objects = [o for p in phrases for o in self._resolve(p, at, kind, sent)]
+        things_only = kind is not ActionKind.POUR and lemma not in TAKES_SUBSTANCES
+        objects = [o for p in phrases for o in self._resolve(p, at, kind, sent,
+                                                             things_only=things_only)]
         location_record = records.locations.get(rec.anchor.node)
-        location = self._location(location_record, sent, at, objects)
+        locations = self._locations(location_record, sent, at, objects)
+        location = locations[0] if locations else None
         spans = [s for s in (verb, particle, obj_span,
                              _field(location_record, "place") if location_record else None)
                  if s is not None]
@@ -383,28 +436,37 @@ class _PlanBuilder:
                       span=_char_span(spans, sent), label=sent.label,
                       mood=Mood.PASSIVE if _field(rec, "mood") == "passive" else Mood.IMPERATIVE)
         base = self._apply_modifiers(base, verb.first_leaf, records.modifiers, sent, at, objects)
-        drafts = [replace(base, object=obj) for obj in objects] or [base]
-        if location is not None and location_record is not None:
+        # Coordinated objects distribute; coordinated places only in a prohibition: "Never use
+        # it in the bath or the shower" forbids both, "Empty it into the bin or a caddy" is one
+        # step, to either place.
+        places = locations if base.negated and locations else (location,)
+        drafts = [replace(base, object=obj, location=loc)
+                  for obj in (objects or [None]) for loc in places]
+        if locations and location_record is not None:
             self._mention(sent.index, _field(location_record, "place"),
-                          resolved=(location.object,), place=True)
+                          resolved=tuple(loc.object for loc in locations), place=True)
         return drafts
 
-    def _location(self, record, sent, at, objects) -> Location | None:
+    def _locations(self, record, sent, at, objects) -> tuple[Location, ...]:
         if record is None:
-            return None
+            return ()
         relation = [r for r in (_field(record, "relation"), _field(record, "relation2")) if r]
-        return self._place(_field(record, "place"), relation, sent, at, objects)
+        return self._places(_field(record, "place"), relation, sent, at, objects)
 
-    def _place(self, place, relation, sent, at, objects, default_relation: str = "at"):
-        """The location `relation` (the spans of its words) `place`, a pronoun there
-        resolved (never to one of the step's own `objects`)."""
+    def _places(self, place, relation, sent, at, objects, default_relation: str = "at"
+                ) -> tuple[Location, ...]:
+        """The locations `relation` (the spans of its words) `place`: one per place the NP
+        names ("in the bath or the shower"), a pronoun there resolved to the one place it
+        refers to (never to one of the step's own `objects`)."""
         phrases = self.phrases(place) if place else ()
-        if not phrases:
-            return None
-        found = self._resolve(phrases[0], (at[0], place.first_leaf), ActionKind.OTHER, sent,
-                              exclude=objects, as_place=True)
         rel = " ".join(w.lower() for r in relation for w in r.words) or default_relation
-        return Location(rel, found[0])
+        found: list[ObjectRef] = []
+        for phrase in phrases:
+            resolved = self._resolve(phrase, (at[0], place.first_leaf), ActionKind.OTHER, sent,
+                                     exclude=objects, as_place=True)
+            if resolved[0] not in found:
+                found.append(resolved[0])
+        return tuple(Location(rel, o) for o in found)
 
     def _apply_modifiers(self, draft: _Draft, leaf: int, modifiers, sent, at, objects) -> _Draft:
         changes: dict = {}
@@ -419,10 +481,16 @@ class _PlanBuilder:
             if kind == "negation":
                 changes["negated"] = True
             elif kind == "contrast":
+                # "plug it into a socket, never a lead": the bare NP is a place like the
+                # step's; "use the supplied charger, never a phone charger": with no place
+                # in the step, it is the other object.
                 default = draft.location.relation if draft.location else "at"
-                relation = [r for r in (_field(mod, "relation"),) if r]
-                changes["contrast"] = self._place(_field(mod, "place"), relation, sent, at,
-                                                  objects, default)
+                relation = [r for r in (_field(mod, "relation") or _field(mod, "outer"),) if r]
+                places = self._places(_field(mod, "place"), relation, sent, at, objects, default)
+                if places and not relation and draft.location is None:
+                    changes["contrast_object"] = places[0].object
+                else:
+                    changes["contrast"] = places
             elif kind == "modal" and draft.mood is Mood.IMPERATIVE:
                 changes["mood"] = Mood.MODAL
             elif kind == "times" and phrase is not None:
@@ -439,8 +507,10 @@ class _PlanBuilder:
         if draft.negated:
             self.constraints.append(draft.to_constraint(draft.location))
             return
-        if draft.contrast is not None:
-            self.constraints.append(draft.to_constraint(draft.contrast))
+        for place in draft.contrast:     # "never on a table or shelf": each is forbidden
+            self.constraints.append(draft.to_constraint(place))
+        if draft.contrast_object is not None:
+            self.constraints.append(draft.to_constraint(None, draft.contrast_object))
         number = self.numbered[sent.index] = self.numbered.get(sent.index, 0) + 1
         step = draft.to_step(f"{sent.index}.{number}")
         if step.kind in NEEDS_HELD and step.object is not None and not self.held.has(step.object):
