@@ -22,6 +22,38 @@ def test_telegraphic_series_takes_the_dropped_object_from_the_conjunct_before(co
     assert steps(plan) == [("lift", "jug"), ("tip", "jug")]
 
 
+def test_a_series_whose_first_conjunct_is_a_clause_of_its_own_shares_its_object(compile_trees):
+    plan = compile_trees("(ROOT (S (S (VP (VB Rinse) (NP (DT the) (NNS blades)))) (, ,) (VP (VB let) "
+                         "(S (VP (VB dry)))) (. .)))",
+                         "(ROOT (S (VP (VB Pour) (NP (NN cleaner)) (PP (IN into) (NP (NN tank))) (, ,) "
+                         "(VB leave) (NP (CD 10) (NN min))) (. .)))")
+    assert steps(plan) == [("rinse", "blades"), ("let", "blades"), ("pour", "cleaner"),
+                           ("leave", "cleaner")]
+
+
+def test_the_bare_predicate_of_let_is_no_step(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Let) (S (VP (VB cool) (PP (IN before) (S (VP (VBG refitting))))))) (. .)))")
+    assert steps(plan) == [("let", None)]
+
+
+def test_an_adjective_starting_a_card_line_is_no_verb(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VP (VB Press) (ADVP (RB twice))) (: :) (VP (VB strong) (NP (NN jet)))) (. .)))")
+    assert steps(plan) == [("press", None)]
+
+
+def test_a_past_tag_after_a_fronted_adverbial_is_the_imperative(compile_trees):
+    plan = compile_trees("(ROOT (S (NP (NP (DT The) (JJ next) (NN morning)) (, ,)) (VP (VP (VBD set) "
+                         "(NP (DT the) (NN bowl)) (PP (IN on) (NP (DT the) (NN base)))) (CC and) (VP (VB lock) "
+                         "(NP (PRP it)))) (. .)))")
+    assert steps(plan) == [("set", "bowl"), ("lock", "bowl")]
+
+
+def test_a_then_conjunct_inside_the_waiting_clause_is_a_step_of_its_own(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Unplug) (, ,) (S (VP (VB let) (S (VP (VP (VB cool) (NP (CD 30) "
+                         "(NN min))) (, ,) (ADVP (RB then)) (VP (VB wipe))))))) (. .)))")
+    assert steps(plan) == [("unplug", None), ("let", None), ("wipe", None)]
+
+
 def test_a_word_the_tagger_took_for_a_verb_or_noun_is_no_action_nor_head(compile_trees):
     plan = compile_trees("(ROOT (S (VP (VB Instead)) (, ,) (VP (VB dry) (NP (NN mug) (NN right))) (. .)))")
     assert steps(plan) == [("dry", "mug")]
@@ -104,6 +136,142 @@ def test_avoid_ing_forbids_the_gerunds_action(compile_trees):
     assert plan.steps == () and forbidden(plan) == [("scratch", "coating")]
 
 
+def test_never_after_a_semicolon_the_parser_left_behind_negates_the_next_verb(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Keep) (NP (DT the) (NN heater)) (ADVP (RB away) (PP (IN from) "
+                         "(NP (NP (NNS curtains)) (: ;) (ADVP (RB never))))) (S (VP (VB cover) (NP (PRP it))))) (. .)))")
+    assert steps(plan) == [("keep", "heater")]
+    assert (plan.steps[0].location.relation, plan.steps[0].location.object.head) == (
+        "away from", "curtains")
+    assert forbidden(plan) == [("cover", "heater")]
+
+
+def test_a_prohibition_conjunct_inside_a_purpose_or_small_clause_is_freed(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Use) (NP (DT the) (NN brush)) (S (VP (TO to) (VP (VP (VB loosen) "
+                         "(NP (NN scale))) (, ,) (CC and) (ADVP (RB never)) (VP (VB scrape) (PP (IN with) "
+                         "(NP (NN metal)))))))) (. .)))",
+                         "(ROOT (S (VP (VB Let) (S (NP (DT the) (NNS filters)) (VP (VP (VB drip) (ADJP (JJ dry))) "
+                         "(: ;) (VP (VB do) (RB not) (VP (VB heat) (NP (PRP them))))))) (. .)))")
+    assert steps(plan) == [("use", "brush"), ("let", "filters")]
+    assert forbidden(plan) == [("scrape", None), ("heat", "filters")]
+
+
+def test_negation_in_capitals_the_tagger_misread_still_forbids(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Do) (NP (NNP NOT)) (S (VP (VB stack) (NP (DT the) (NNS trays))))) (. .)))")
+    assert steps(plan) == [] and forbidden(plan) == [("stack", "trays")]
+
+
+def test_it_is_important_not_to_is_a_prohibition_and_attempt_to_gives_its_verb(compile_trees):
+    plan = compile_trees("(ROOT (S (NP (PRP It)) (VP (VBZ is) (ADJP (JJ essential) (S (RB not) (VP (TO to) "
+                         "(VP (VB cover) (NP (DT the) (NNS vents))))))) (. .)))",
+                         "(ROOT (S (VP (VB Do) (RB not) (VP (VB attempt) (S (VP (TO to) (VP (VB open) "
+                         "(NP (DT the) (NN casing) (NN yourself))))))) (. .)))")
+    assert forbidden(plan) == [("cover", "vents"), ("open", "casing")]
+
+
+def test_coordinated_places_in_a_prohibition_forbid_each_but_a_step_goes_to_one(compile_trees):
+    plan = compile_trees("(ROOT (S (ADVP (RB Never)) (VP (VB use) (PP (IN in) (NP (NN bathroom) (CC or) "
+                         "(NN sauna)))) (. .)))",
+                         "(ROOT (S (VP (VB Tip) (NP (DT the) (NNS crumbs)) (PP (IN into) (NP (DT a) (NN bin) "
+                         "(CC or) (DT a) (NN caddy)))) (. .)))")
+    assert [(c.action, c.location.object.head) for c in plan.constraints] == [
+        ("use", "bathroom"), ("use", "sauna")]
+    (tip,) = [s for s in plan.steps if not s.implied]
+    assert tip.location.object.head == "bin"
+
+
+def test_a_label_word_before_a_colon_is_no_step(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VP (VB NOTE)) (: :) (VP (ADVP (RB never)) (VB wash) (NP (DT the) "
+                         "(NN lid)))) (. .)))")
+    assert steps(plan) == [] and forbidden(plan) == [("wash", "lid")]
+
+
+def test_avoid_and_refrain_from_forbid_the_gerund_even_when_tagged_a_noun(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Avoid) (NP (NN splashing) (NN water)) (PP (IN on) (NP (DT the) "
+                         "(NN display)))) (. .)))",
+                         "(ROOT (S (VP (VB Refrain) (PP (IN from) (S (VP (VBG opening) (NP (DT the) "
+                         "(NN door)))))) (. .)))")
+    assert steps(plan) == []
+    assert forbidden(plan) == [("splash", "water"), ("open", "door")]
+
+
+def test_each_participle_of_a_negated_passive_list_is_forbidden(compile_trees):
+    plan = compile_trees("(ROOT (S (NP (DT The) (NN cable)) (VP (MD must) (RB not) (VP (VB be) (VP (VBN bent) "
+                         "(, ,) (S (S (VP (VBN crushed))) (CC or) (S (VP (VBN knotted))))))) (. .)))")
+    assert forbidden(plan) == [("bend", "cable"), ("crush", "cable"), ("knot", "cable")]
+
+
+def test_a_past_tag_with_no_subject_is_the_imperative(compile_trees):
+    plan = compile_trees("(ROOT (S (ADVP (RB Never)) (, ,) (ADVP (RB ever)) (VP (VBD put) (NP (DT the) "
+                         "(NN base)) (PP (IN in) (NP (NN water)))) (. .)))")
+    assert forbidden(plan) == [("put", "base")]
+
+
+def test_a_never_conjunct_does_not_take_the_steps_object(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VP (VB Keep) (NP (NNS hands)) (ADVP (RB clear))) (: ;) (VP (ADVP "
+                         "(RB never)) (VB reach) (PP (IN into) (NP (DT the) (NN chute))))) (. .)))")
+    assert steps(plan) == [("keep", "hands")]
+    assert forbidden(plan) == [("reach", None)]
+
+
+def test_never_before_a_semicolon_negates_only_the_first_conjunct(compile_trees):
+    plan = compile_trees("(ROOT (S (ADVP (RB Never)) (VP (VP (VB pour) (NP (NN water)) (PP (IN into) (NP (DT the) "
+                         "(NN vent)))) (: ;) (VP (VB pour) (NP (PRP it)) (PP (IN into) (NP (DT the) (NN tank))))) (. .)))")
+    assert forbidden(plan) == [("pour", "water")]
+    assert steps(plan) == [("pour", "water")]
+    assert plan.steps[-1].location.object.head == "tank"
+
+
+def test_dont_forget_a_thing_forbids_nothing(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Do) (RB n't) (VP (VB forget) (NP (DT the) (NN seal)))) (. .)))")
+    assert forbidden(plan) == [] and steps(plan) == []
+
+
+def test_an_aside_between_do_not_and_its_verb_keeps_the_prohibition(compile_trees):
+    plan = compile_trees("(ROOT (S (S (VP (VBP Do) (ADVP (RB not)) (, ,) (PP (IN under) (NP (DT any) "
+                         "(NNS circumstances))))) (, ,) (VP (VB remove) (NP (DT the) (NN grille))) (. .)))")
+    assert steps(plan) == [] and forbidden(plan) == [("remove", "grille")]
+
+
+def test_make_sure_you_do_not_is_a_prohibition_not_a_check(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Make) (ADJP (JJ sure) (SBAR (S (NP (PRP you)) (VP (VBP do) (RB not) "
+                         "(VP (VB block) (NP (DT the) (NN vent)))))))) (. .)))")
+    assert forbidden(plan) == [("block", "vent")] and plan.checks == ()
+
+
+def test_is_not_to_be_used_is_a_passive_prohibition(compile_trees):
+    plan = compile_trees("(ROOT (S (NP (DT The) (NN jug)) (VP (VBZ is) (RB not) (S (VP (TO to) (VP (VB be) "
+                         "(VP (VBN placed) (PP (IN on) (NP (DT a) (NN hob)))))))) (. .)))")
+    assert forbidden(plan) == [("place", "jug")]
+
+
+def test_moving_parts_is_an_object_and_past_a_place(compile_trees):
+    plan = compile_trees("(ROOT (S (ADVP (RB Never)) (VP (VB touch) (S (VP (VBG rotating) (NP (NNS blades))))) (. .)))",
+                         "(ROOT (S (ADVP (RB Never)) (VP (VB fill) (NP (NN past)) (NP (DT the) (NN mark))) (. .)))")
+    assert forbidden(plan) == [("touch", "blades"), ("fill", None)]
+    assert (plan.constraints[1].location.relation, plan.constraints[1].location.object.head) == (
+        "past", "mark")
+
+
+def test_a_contrast_inside_the_phrase_it_contrasts_with(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Dry) (NP (DT the) (NN drum)) (PP (IN with) (NP (NP (DT a) (NN towel)) "
+                         "(, ,) (RB not) (NP (DT a) (NN heater))))) (. .)))",
+                         "(ROOT (S (VP (VP (VB Keep) (NP (DT the) (NN bottle)) (ADVP (RB upright))) (CC and) "
+                         "(VP (RB never) (PP (IN on) (NP (DT a) (NN radiator) (CC or) (DT a) (NN hob))))) (. .)))")
+    assert steps(plan) == [("dry", "drum"), ("keep", "bottle")]
+    assert [(c.action, c.object.head, c.location.relation, c.location.object.head)
+            for c in plan.constraints] == [("dry", "drum", "with", "heater"),
+                                           ("keep", "bottle", "on", "radiator"),
+                                           ("keep", "bottle", "on", "hob")]
+
+
+def test_a_contrasted_object_with_no_place_in_the_step_is_the_forbidden_object(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Use) (NP (RB only) (DT the) (VBN supplied) (NN adaptor)) (, ,) "
+                         "(ADVP (RB never)) (NP (DT a) (JJ universal) (NN adaptor))) (. .)))")
+    assert steps(plan) == [("use", "adaptor")]
+    (rule,) = plan.constraints
+    assert (rule.action, rule.location, rule.object.modifiers) == ("use", None, ("universal",))
+
+
 # -- statements that look like clauses ---------------------------------------------------------
 
 def test_gerund_subject_is_a_caution_not_a_step(compile_trees):
@@ -116,6 +284,30 @@ def test_noun_subject_statement_is_a_description(compile_trees):
     plan = compile_trees("(ROOT (S (NP (DT The) (NN lamp)) (VP (VBZ goes) (PRT (RP out))) (. .)))")
     assert plan.steps == () and plan.sentences[0].why_no_step == "description"
     assert not any("no step found" in d.message for d in plan.diagnostics)
+
+
+def test_what_the_reader_will_notice_is_no_step_but_what_they_will_need_to_do_is(compile_trees):
+    plan = compile_trees("(ROOT (S (NP (PRP You)) (VP (MD 'll) (VP (VB hear) (NP (DT a) (NN click)))) (. .)))",
+                         "(ROOT (S (NP (PRP You)) (VP (MD will) (VP (VB need) (S (VP (TO to) (VP (VB loosen) "
+                         "(NP (DT the) (NN nut))))))) (. .)))")
+    assert steps(plan) == [("loosen", "nut")]
+    assert plan.sentences[0].why_no_step in ("description", "caution")
+
+
+def test_a_topic_before_a_colon_is_no_step_and_the_object_of_the_verbs_after_it(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VP (VB Grease) (NP (NN cup))) (: :) (VP (VB rinse) (PP (IN under) "
+                         "(NP (DT the) (NN tap))))) (. .)))")
+    assert steps(plan) == [("rinse", "cup")]
+    assert [m.lower() for m in plan.steps[0].object.modifiers] == ["grease"]
+
+
+def test_an_instruction_inside_a_statement_is_freed(compile_trees):
+    plan = compile_trees("(ROOT (S (NP (JJ Steel) (NNS brushes)) (VP (VP (VBP are) (ADJP (JJ quick))) (, ,) (CC but) "
+                         "(VP (VBP avoid) (S (VP (VBG using) (NP (PRP them)))))) (. .)))",
+                         "(ROOT (S (NP (DT The) (NN blade)) (VP (VBZ turns) (ADJP (JJ fast)) (, ,) (SBAR (IN so) "
+                         "(S (NP (PRP you)) (VP (MD should) (RB n't) (VP (VB touch) (NP (PRP it))))))) (. .)))")
+    assert steps(plan) == []
+    assert forbidden(plan) == [("use", "brushes"), ("touch", "blade")]
 
 
 # -- instructions that are not imperatives -----------------------------------------------------
@@ -203,6 +395,29 @@ def test_particle_after_the_object_joins_the_verb(compile_trees):
     assert plan.steps[1].location.object.head == "oven"
 
 
+def test_a_particle_belongs_to_its_own_verb_not_to_the_next_conjunct(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Turn) (NP (DT the) (NN heater)) (PRT (RP off)) (CC and) "
+                         "(VB unplug) (NP (PRP it))) (. .)))",
+                         "(ROOT (S (VP (VB Switch) (PRT (RP off)) (CC and) (VB disconnect) "
+                         "(NP (DT the) (NN fan))) (. .)))")
+    assert steps(plan) == [("turn off", "heater"), ("unplug", "heater"),
+                           ("switch off", "fan"), ("disconnect", "fan")]
+
+
+def test_a_particle_read_as_a_preposition_without_an_object_joins_the_verb(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Turn) (NP (DT the) (NN mixer)) (PP (IN off) (PP (IN at) "
+                         "(NP (DT the) (NN socket))))) (. .)))",
+                         "(ROOT (S (VP (VB Clip) (NP (NN lid)) (PP (IN on))) (. .)))",
+                         "(ROOT (S (VP (VB Ease) (NP (DT the) (NN tray)) (ADVP|PRT (RB out))) (. .)))",
+                         "(ROOT (S (VP (VB Lift) (NP (DT the) (NN jar)) (PP (IN out) (PP (IN of) "
+                         "(NP (DT the) (NN base))))) (. .)))")
+    assert steps(plan) == [("turn off", "mixer"), ("clip on", "lid"), ("ease out", "tray"),
+                           ("lift", "jar")]
+    assert (plan.steps[0].location.relation, plan.steps[0].location.object.head) == ("at", "socket")
+    assert (plan.steps[-1].location.relation, plan.steps[-1].location.object.head) == (
+        "out of", "base")
+
+
 def test_when_not_in_use_stays_out_of_the_object(compile_trees):
     plan = compile_trees("(ROOT (S (VP (VB Unplug) (NP (DT the) (NN radio) (NN when)) (ADVP (RB not)) "
                          "(PP (IN in) (NP (NN use)))) (. .)))")
@@ -251,6 +466,37 @@ def test_them_refers_to_a_group(compile_trees):
     assert steps(plan)[2:] == [("rinse", "grid"), ("rinse", "tray")]
 
 
+def test_a_pronoun_refers_to_the_whole_of_a_mere_region(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Dry) (NP (NP (DT the) (NN outside)) (PP (IN of) "
+                         "(NP (DT the) (NN jug))))) (. .)))",
+                         "(ROOT (S (VP (VB Stand) (NP (PRP it)) (PP (IN on) (NP (DT the) (NN base)))) (. .)))")
+    assert steps(plan) == [("dry", "outside"), ("stand", "jug")]
+
+
+def test_a_verb_that_handles_things_passes_over_a_substance(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Take) (PRT (RP out)) (NP (DT the) (NN reservoir))) (. .)))",
+                         "(ROOT (S (VP (VP (VB Pour) (PRT (RP away)) (NP (DT the) (NN water))) (CC and) "
+                         "(VP (VB refit) (NP (PRP it)))) (. .)))",
+                         "(ROOT (S (NP (DT The) (NN descaler)) (VP (VBZ is) (ADJP (JJ corrosive))) (. .)))",
+                         "(ROOT (S (ADVP (RB Never)) (VP (VB drink) (NP (PRP it))) (. .)))")
+    assert steps(plan) == [("take out", "reservoir"), ("pour away", "water"), ("refit", "reservoir")]
+    assert forbidden(plan) == [("drink", "descaler")]
+
+
+def test_a_question_introduces_what_it_asks_about(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Check) (NP (DT the) (NN hose))) (. .)))",
+                         "(ROOT (SQ (VBZ Is) (NP (DT the) (NN bag)) (ADJP (JJ full)) (. ?)))",
+                         "(ROOT (S (VP (VB Replace) (NP (PRP it))) (. .)))")
+    assert steps(plan) == [("check", "hose"), ("replace", "bag")]
+
+
+def test_what_a_purpose_clause_makes_is_what_the_next_pronoun_refers_to(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VP (VB Stir) (NP (NN salt)) (PP (IN into) (NP (NN water))) (S (VP (TO to) "
+                         "(VP (VB make) (NP (DT a) (NN brine)))))) (CC and) (VP (VB soak) (NP (DT the) (NN cloth)) "
+                         "(PP (IN in) (NP (PRP it))))) (. .)))")
+    assert plan.steps[-1].location.object.head == "brine"
+
+
 # -- fronted adverbials -------------------------------------------------------------------------
 
 def test_fronted_noun_adverbial_is_not_a_subject(compile_trees):
@@ -293,3 +539,21 @@ def test_a_question_is_no_step(compile_trees):
 def test_a_verbless_line_is_a_heading(compile_trees):
     plan = compile_trees("(ROOT (NP (NN Cleaning) (CC and) (NN care)))")
     assert plan.sentences[0].why_no_step == "heading"
+
+
+def test_explain_says_why_fragments_and_attitudes_give_no_step(compile_trees):
+    plan = compile_trees("(ROOT (FRAG (NP (NN Lid)) (RB not) (VP (VBN locked))))",
+                         "(ROOT (S (VP (VB Do) (RB n't) (VP (VB worry))) (. .)))",
+                         "(ROOT (SINV (ADVP (RB Here)) (VP (VBZ 's)) (NP (PRP$ our) (NN method)) (. .)))")
+    assert steps(plan) == [] and forbidden(plan) == []
+    assert [s.why_no_step for s in plan.sentences] == ["description"] * 3
+
+
+def test_a_dropped_object_step_keeps_its_own_place(compile_trees):
+    plan = compile_trees("(ROOT (S (S (VP (VB Lift) (NP (DT the) (NN jug)))) (, ,) (VP (VB set) (PP (IN on) "
+                         "(NP (DT the) (NN stand)))) (. .)))",
+                         "(ROOT (S (VP (VB Wipe) (NP (DT the) (NN lid)) (, ,) (VB place) (PP (IN on) "
+                         "(NP (DT the) (NN tray)))) (. .)))")
+    assert steps(plan) == [("lift", "jug"), ("set", "jug"), ("wipe", "lid"), ("place", "lid")]
+    explicit = [s for s in plan.steps if not s.implied]
+    assert (explicit[1].location.object.head, explicit[3].location.object.head) == ("stand", "tray")
