@@ -3,7 +3,12 @@
 - `NodeSpan.ptb` written lazily equals the eager value, and the span compares, hashes and
   pickles as a plain NodeSpan;
 - a Tregex pattern's label pre-check (skip trees lacking a label the pattern needs) never
-  changes a match: compared with the pre-check switched off, on real trees.
+  changes a match: compared with the pre-check switched off, on real trees;
+- a pattern `__ > L` tried only at the children of L nodes finds what it finds tried at
+  every node;
+- aligning a changed region's words when they did not change is the identity;
+- a `PatternScreen` (the same pre-check for many patterns at once) rules out only patterns
+  that match nothing, and the rule engine that uses it gives what it gives without it.
 """
 
 from __future__ import annotations
@@ -13,7 +18,8 @@ import pickle
 import pytest
 
 from manualplan.rules.tregex import compile_pattern
-from manualplan.rules.rulefiles.records import NodeSpan, node_span
+from manualplan.rules.tregex.screen import PatternScreen
+from manualplan.rules.rulefiles.records import NO_POSITION, NodeSpan, align_words, node_span
 from manualplan.trees.tree import Tree
 
 
@@ -71,3 +77,80 @@ def test_label_precheck_rules_out_a_missing_word():
 def test_pattern_that_needs_no_label_has_no_precheck():
     assert compile_pattern("__ !< __")._possible is None
     assert compile_pattern("_ROOT_")._possible is None
+
+
+EXTRA_PATTERNS = ("NP < NN", "@NP < /^(?i:the)$/", "!NP < DT", "X < Y | VP < NP=o", "__ !< __",
+                  "_ROOT_", "VP < /^VB/=v ?< PRT=p", "NP <... { DT ; NN }", "S !<< PRT", "VP <2 NP",
+                  "NP <- NN", "NN >, NP", "VP <: VB", "DT >-1 NP", "!NP < DT", "@NP < JJ",
+                  "/^VB/ < /^(?i:press|lift)$/ > VP")
+
+
+def test_screen_rules_out_only_patterns_that_match_nothing(shipped_rules, sample_trees):
+    trees = list(sample_trees)
+    trees += [r.pruned for r in map(shipped_rules.run, trees) if r.pruned is not None]
+    patterns = [r.pattern for r in shipped_rules.rules]
+    patterns += [compile_pattern(p) for p in EXTRA_PATTERNS]
+    screen = PatternScreen(patterns)
+    ruled_out = tried = 0
+    for tree in trees:
+        admitted = screen.admitted(screen.passed(tree), range(len(patterns)))
+        for index, pattern in enumerate(patterns):
+            if index in admitted:
+                tried += 1
+                assert (list(pattern.matches(tree, screened=True)) == list(pattern.matches(tree))
+                        and pattern.first_match(tree, screened=True) == pattern.first_match(tree))
+            else:
+                ruled_out += 1
+                assert pattern.first_match(tree) is None, (pattern.text, tree.to_ptb())
+    assert ruled_out > tried > 0     # it does rule most patterns out, as on real parses
+
+
+def test_screen_reads_each_alternative_the_roots_label_and_edges():
+    texts = ("PRT", "VP < PRT | NP < NN", "__ < __", "VP < PRT | VP < NN", "S < PRT",
+             "VP < NN", "NN > NP", "VP <... { VB ; NP }", "/^VB/ < /^(?i:press)$/", "VP !< NN")
+    screen = PatternScreen([compile_pattern(p) for p in texts])
+    press = Tree.from_ptb("(ROOT (S (VP (VB Press) (NP (DT the) (NN key)))))")
+    lift = Tree.from_ptb("(ROOT (S (VP (VB Lift) (PRT (RP up)) (NN lid))))")
+    # press has a VP and an NN, but no NN under the VP: patterns 3 and 5 need that edge.
+    assert screen.admitted(screen.passed(press), range(10)) == [1, 2, 6, 7, 8, 9]
+    assert screen.admitted(screen.passed(lift), range(10)) == [0, 1, 2, 3, 5, 9]   # PRT not under S
+    assert screen.admitted(screen.passed(lift), [5, 0]) == [5, 0]
+    assert screen.passed(Tree.from_ptb("(X y)")) == 0
+    assert screen.admitted(0, range(10)) == [2]
+
+
+def test_rule_engine_gives_what_it_gives_unscreened(shipped_rules, sample_trees, monkeypatch):
+    trees = [Tree(t.to_nested()) for t in sample_trees]
+    screened = [shipped_rules.run(t) for t in trees]
+    monkeypatch.setattr(shipped_rules._screen, "admitted", lambda passed, places: list(places))
+    unscreened = [shipped_rules.run(Tree(t.to_nested())) for t in trees]
+    assert screened == unscreened
+    assert sum(len(r.records) for r in screened) > 100      # the rules did find things
+
+
+@pytest.mark.parametrize("text", ["__=clause > ROOT !<< VB|VBP|MD", "__ > NP|VP", "__ > (S < NP)",
+                                  "__ > (VP > S)", "__=x > NP=p !< DT"])
+def test_roots_under_a_parent_label_are_all_the_roots(text, sample_trees):
+    pattern = compile_pattern(text)
+    assert pattern._roots is not None
+    narrowed = [_matches(pattern, tree) for tree in sample_trees]
+    pattern._roots = None                                   # every node tried
+    assert narrowed == [_matches(pattern, tree) for tree in sample_trees]
+    assert any(ms for ms, _, _ in narrowed)
+
+
+def test_parent_label_under_negation_or_alternatives_tries_every_node():
+    for text in ("__ !> ROOT", "__ ?> ROOT", "__ [> NP | > VP]", "__ > ROOT | NP", "__ > @NP"):
+        assert compile_pattern(text)._roots is None, text
+
+
+@pytest.mark.parametrize("before, after, positions", [
+    ("press the key", "press the key", (0, 1, 2)),          # unchanged: no alignment made
+    ("the the key", "the the key", (0, 1, 2)),
+    ("press the red key", "press key", (0, 3)),             # a prune
+    ("lift lid", "lift the lid", (0, NO_POSITION, 1)),      # a word inserted
+    ("", "", ()),
+])
+def test_align_words(before, after, positions):
+    assert align_words(before.split(), after.split()) == positions
+    assert align_words(tuple(before.split()), tuple(after.split())) == positions

@@ -8,12 +8,17 @@ would claim the same node.
 
 Surgery builds new trees, so each word's position in the input sentence is carried
 through every application (`_carry_positions`): records point at input tokens.
+
+Most rules cannot match most trees. A `PatternScreen` of all the rules' patterns finds, from
+the labels a tree holds and where, the rules of a stage that may match it, in one pass; only
+those are tried (and again, after a surgery changed the tree, the stage's rules after it).
 """
 
 from __future__ import annotations
 
 import difflib
 import functools
+import itertools
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -28,6 +33,7 @@ from manualplan.rules.rulefiles.specs import ExampleSpec, RuleFiles, RuleSpec, r
 from manualplan.rules.syntax import Snippet
 from manualplan.rules.tregex import Pattern, compile_pattern
 from manualplan.rules.tregex import ast as pattern_ast
+from manualplan.rules.tregex.screen import PatternScreen
 from manualplan.rules.tsurgeon import Surgery, compile_surgery, parse_operations
 from manualplan.trees.ptb import read_trees
 from manualplan.trees.tree import Tree
@@ -68,6 +74,13 @@ class Rule:
         """The pattern names the rule claims."""
         return tuple(name for name, _ in self.spec.claims)
 
+    @functools.cached_property
+    def emit_plan(self) -> tuple[tuple[str, tuple[tuple, ...]], ...]:
+        """Per emit, its type and per field (name, node name, literal, optional, the field):
+        what running the emit reads, unpacked once rather than per match."""
+        return tuple((e.type, tuple((f.name, f.node, f.literal, f.optional, f) for f in e.fields))
+                     for e in self.spec.emits)
+
 
 @dataclass(frozen=True)
 class Stage:
@@ -98,11 +111,16 @@ class RuleSet:
 
     def __init__(self, stages: tuple[Stage, ...]):
         self.stages = stages
+        self._all = tuple(r for s in stages for r in s.rules)
+        self._screen = PatternScreen([r.pattern for r in self._all])
+        # Per stage, the places of its rules in `_all` (and in the screen).
+        starts = list(itertools.accumulate((len(s.rules) for s in stages), initial=0))
+        self._places = tuple(range(a, b) for a, b in zip(starts, starts[1:]))
 
     @property
     def rules(self) -> tuple[Rule, ...]:
         """Every rule, stage by stage."""
-        return tuple(r for s in self.stages for r in s.rules)
+        return self._all
 
     def __repr__(self) -> str:
         return f"<RuleSet {len(self.rules)} rules in {len(self.stages)} stages>"
@@ -112,28 +130,45 @@ class RuleSet:
         """All stages on `tree`. `trace=False` leaves `fired` and `skipped` empty, which
         makes surgery about twice as fast (a pipeline that shows no trace can use it)."""
         fired: list[Firing] | None = [] if trace else None
-        current: Tree | None = tree
-        positions = tuple(range(len(tree.leaf_nodes)))
-        for stage in self.stages:
-            if stage.kind != "surgery":
-                continue
-            for rule in stage.rules:
-                if current is None:
-                    break
-                if not rule.pattern.may_match(current):
-                    continue        # most rules, on most trees: skip the surgery machinery
-                current, positions = _apply_surgery(stage.name, rule, current, positions,
-                                                    fired)
+        current, positions = self._run_surgery(tree, fired)
         keyed: list[tuple[tuple[int, int, int, int], Record]] = []
         skipped: list[Skip] = []
         if current is not None:
+            screen, passed, rules = self._screen, self._screen.passed(current), self._all
             spans: dict[int, NodeSpan] = {}
-            for stage in self.stages:
+            for stage, places in zip(self.stages, self._places):
                 if stage.kind == "emit":
-                    _run_emit_stage(stage, current, positions, spans, keyed, fired, skipped)
+                    candidates = [rules[i] for i in screen.admitted(passed, places)]
+                    _run_emit_stage(stage.name, candidates, current, positions, spans, keyed,
+                                    fired, skipped)
         keyed.sort(key=lambda kr: kr[0])
         return RuleResult(tree, current, tuple(r for _, r in keyed), tuple(fired or ()),
                           tuple(skipped) if trace else ())
+
+    def _run_surgery(self, tree: Tree, fired: list[Firing] | None
+                     ) -> tuple[Tree | None, tuple[int, ...]]:
+        """Every surgery stage on `tree`: the tree they leave (None: all pruned away) and
+        each of its words' positions in `tree`."""
+        screen, rules = self._screen, self._all
+        current, passed = tree, screen.passed(tree)
+        positions = tuple(range(len(tree.leaf_nodes)))
+        for stage, places in zip(self.stages, self._places):
+            if stage.kind != "surgery":
+                continue
+            # Most rules, on most trees, are screened out: no surgery machinery runs for them.
+            pending = screen.admitted(passed, places)
+            k = 0
+            while k < len(pending):
+                i = pending[k]
+                k += 1
+                after, positions = _apply_surgery(stage.name, rules[i], current, positions,
+                                                  fired)
+                if after is None:
+                    return None, positions
+                if after is not current:     # the rules after it are screened on the new tree
+                    current, passed = after, screen.passed(after)
+                    pending, k = screen.admitted(passed, range(i + 1, places.stop)), 0
+        return current, positions
 
     # -- examples -----------------------------------------------------------------------
     def examples(self) -> Iterator[tuple[Rule, Example]]:
@@ -162,8 +197,9 @@ class RuleSet:
         else:
             positions = tuple(range(len(example.tree.leaf_nodes)))
             keyed: list[tuple[tuple[int, int, int, int], Record]] = []
-            stage = Stage(rule.spec.stage, "emit", (rule,))
-            _run_emit_stage(stage, example.tree, positions, {}, keyed, [], [])
+            candidates = [rule] if rule.pattern.may_match(example.tree) else []
+            _run_emit_stage(rule.spec.stage, candidates, example.tree, positions, {}, keyed,
+                            [], [])
             keyed.sort(key=lambda kr: kr[0])
             want = "\n".join(_expected_lines(rule.spec, example.spec))
             got = "\n".join(_actual_line(rule.spec, example.spec, r) for _, r in keyed)
@@ -178,7 +214,8 @@ class RuleSet:
 
 def _apply_surgery(stage: str, rule: Rule, current: Tree, positions: tuple[int, ...],
                    fired: list[Firing] | None) -> tuple[Tree | None, tuple[int, ...]]:
-    """Apply one surgery rule; also carry each word's input position through its edits."""
+    """Apply one surgery rule, on a tree screened for its pattern's labels; also carry each
+    word's input position through its edits."""
     state = {"positions": positions}
 
     def on_apply(before: Tree, match, after: Tree | None) -> None:
@@ -195,7 +232,7 @@ def _apply_surgery(stage: str, rule: Rule, current: Tree, positions: tuple[int, 
             fired.append(Firing(stage, rule.id, span, before.to_ptb(region),
                                 after.to_ptb(region)))
 
-    result = rule.surgery.apply(current, on_apply)
+    result = rule.surgery.apply(current, on_apply, screened=True)
     return result.tree, state["positions"]
 
 
@@ -230,10 +267,11 @@ def _changed_region(before: Tree, after: Tree, node: int) -> int:
 
 # -- emit ---------------------------------------------------------------------------------
 
-def _run_emit_stage(stage: Stage, tree: Tree, positions: tuple[int, ...],
+def _run_emit_stage(stage: str, rules: Iterable[Rule], tree: Tree, positions: tuple[int, ...],
                     spans: dict[int, NodeSpan],
                     keyed: list[tuple[tuple[int, int, int, int], Record]],
                     fired: list[Firing] | None, skipped: list[Skip]) -> None:
+    """The records of emit stage `stage`'s `rules` (those that may match `tree`, in order)."""
     def span_of(node: int) -> NodeSpan:
         span = spans.get(node)
         if span is None:
@@ -241,47 +279,48 @@ def _run_emit_stage(stage: Stage, tree: Tree, positions: tuple[int, ...],
         return span
 
     claimed: dict[int, str] = {}
-    for rule in stage.rules:
-        if not rule.pattern.may_match(tree):
-            continue
+    for rule in rules:
         claim_names = rule.claim_names
         claims_now: dict[int, str] = {}
+        emits = rule.emit_plan
         seen: set[tuple] = set()
-        for sequence, match in enumerate(rule.pattern.matches(tree)):
+        for sequence, match in enumerate(rule.pattern.matches(tree, screened=True)):
             names = match.names
-            claim_nodes = [names[n] for n in claim_names if n in names]
-            blocked = next((n for n in claim_nodes if n in claimed), None)
+            claim_nodes = [names[n] for n in claim_names if n in names] if claim_names else ()
+            blocked = next((n for n in claim_nodes if n in claimed), None) if claimed else None
             if blocked is not None:
-                skipped.append(Skip(stage.name, rule.id, span_of(match.node),
+                skipped.append(Skip(stage, rule.id, span_of(match.node),
                                     f"{span_of(blocked).describe()} is claimed by "
                                     f"{claimed[blocked]}"))
                 continue
-            for emit_index, emit in enumerate(rule.spec.emits):
-                bound = tuple(names.get(f.node) if f.node else None for f in emit.fields)
+            anchor = None
+            for emit_index, (type_, fields_of) in enumerate(emits):
+                bound = tuple([names.get(node) if node else None
+                               for _, node, _, _, _ in fields_of])
                 key = (emit_index, match.node, bound)
                 if key in seen:
                     continue        # the same nodes reached by another way through the pattern
                 seen.add(key)
                 fields: dict[str, NodeSpan | str | None] = {}
-                for f, node in zip(emit.fields, bound):
-                    if f.literal is not None:
-                        fields[f.name] = f.literal
+                for (name, node_name, literal, optional, spec), node in zip(fields_of, bound):
+                    if literal is not None:
+                        fields[name] = literal
                     elif node is not None:
-                        fields[f.name] = span_of(node)
-                    elif f.optional:
-                        fields[f.name] = None
+                        fields[name] = span_of(node)
+                    elif optional:
+                        fields[name] = None
                     else:
-                        raise f.where.error(
-                            f"rule {rule.name}: node {f.node!r} is not bound in this match "
+                        raise spec.where.error(
+                            f"rule {rule.name}: node {node_name!r} is not bound in this match "
                             f"(on {tree.to_ptb(match.node)}): it sits in an optional part of "
-                            "the pattern", f"`{f.name}={f.node}?` to allow an unbound node")
-                anchor = span_of(match.node)
+                            "the pattern", f"`{name}={node_name}?` to allow an unbound node")
+                if anchor is None:
+                    anchor = span_of(match.node)
                 # `fields` is ours alone: wrap it rather than have Record copy it.
-                record = Record(emit.type, rule.id, stage.name, anchor,
-                                MappingProxyType(fields))
+                record = Record(type_, rule.id, stage, anchor, MappingProxyType(fields))
                 keyed.append(((anchor.first_leaf, rule.order, sequence, emit_index), record))
                 if fired is not None:
-                    fired.append(Firing(stage.name, rule.id, anchor, anchor.ptb,
+                    fired.append(Firing(stage, rule.id, anchor, anchor.ptb,
                                         record.describe(), record))
             for n in claim_nodes:
                 claims_now.setdefault(n, rule.id)

@@ -30,7 +30,7 @@ from manualplan.rules.tregex.regexes import searcher
 from manualplan.trees.labels import basic_category
 from manualplan.trees.tree import Tree
 
-__all__ = ["Match", "Pattern", "compile_pattern", "compile_ast"]
+__all__ = ["LabelNeeds", "Match", "Pattern", "compile_pattern", "compile_ast"]
 
 
 @dataclass(frozen=True)
@@ -61,6 +61,10 @@ class _Compiled:
     # For a pure node pattern: its count without the description test, for match roots
     # already filtered by that test.
     count_given_label: Count | None = None
+    # For an impure node pattern whose description is its label test and at most a name
+    # (`NP=object`, `VP < NP=o`): (the name or None, the condition's gen or None), so a
+    # relation that has tested the label already can bind and go on in its own generator.
+    after_label: tuple[str | None, Gen | None] | None = None
 
     @property
     def pure(self) -> bool:
@@ -157,7 +161,7 @@ def _compile_node(node: NodePattern) -> _Compiled:
         def gen(t, n, names, vars_):
             if test(t, n):
                 yield from cgen(t, n, names, vars_)
-        return _Compiled(gen)
+        return _Compiled(gen, after_label=(None, cgen))
 
     name, link, basic = d.name, d.link, d.basic_category
     groups = tuple((g.group, g.variable) for g in d.variables)
@@ -184,7 +188,7 @@ def _compile_node(node: NodePattern) -> _Compiled:
                     yield
                 else:
                     yield from cgen(t, n, names, vars_)
-        return _Compiled(gen)
+        return _Compiled(gen, after_label=(name, cgen))
 
     def gen(t, n, names, vars_):
         if not test(t, n):
@@ -267,13 +271,15 @@ def _compile_related(c: RelatedTo) -> _Compiled:
         def gen(t, n, names, vars_):
             for m in cands(t, n):
                 yield from tgen(t, m, names, vars_)
-    else:
+    elif target.after_label is None:
         # The target's label test first: no generator is made for a candidate it rejects.
         def gen(t, n, names, vars_):
             labels = t.labels
             for m in cands(t, n):
                 if own[labels[m]]:
                     yield from tgen(t, m, names, vars_)
+    else:
+        gen = _related_after_label(cands, own, *target.after_label)
 
     if not target.pure:
         return _Compiled(gen)
@@ -328,6 +334,42 @@ def _compile_related(c: RelatedTo) -> _Compiled:
                 return True
         return False
     return _Compiled(gen, count, exists)
+
+
+def _related_after_label(cands: rel.Candidates, own: _LabelTable, name: str | None,
+                         cgen: Gen | None) -> Gen:
+    """The ways of `relation target` where the target is its label test, then binding `name`
+    and its condition `cgen` (each optional): done here for each candidate the label test
+    passes, with no generator of the target's own (the hot path of rule patterns)."""
+    if name is None:
+        def gen(t, n, names, vars_):
+            labels = t.labels
+            for m in cands(t, n):
+                if own[labels[m]]:
+                    yield from cgen(t, m, names, vars_)
+        return gen
+
+    def gen(t, n, names, vars_):
+        labels = t.labels
+        for m in cands(t, n):
+            if not own[labels[m]]:
+                continue
+            current = names.get(name)
+            if current is None:
+                names[name] = m
+                try:
+                    if cgen is None:
+                        yield
+                    else:
+                        yield from cgen(t, m, names, vars_)
+                finally:
+                    del names[name]
+            elif current == m:
+                if cgen is None:
+                    yield
+                else:
+                    yield from cgen(t, m, names, vars_)
+    return gen
 
 
 def _bare_exact_labels(node: NodePattern) -> tuple[str, ...] | None:
@@ -528,17 +570,48 @@ def _compile_sequence(nodes_of: rel.Candidates, children: list[_Compiled]) -> _C
 
 # -- whole patterns ---------------------------------------------------------------------
 
+def _parent_labels(node: NodePattern) -> tuple[str, ...] | None:
+    """The labels one of which `node`'s parent must have, from a `> NP` (`> NP|VP`, `> (S <
+    NP)`) every match of it needs (not under `!`, `?` or `|`); None without one."""
+    conditions = [node.condition] if node.condition is not None else []
+    while conditions:
+        c = conditions.pop()
+        if isinstance(c, And):
+            conditions.extend(c.parts)
+        elif (isinstance(c, RelatedTo) and c.relation.op == ">" and c.relation.index is None
+              and c.relation.chain is None):
+            d = c.target.description
+            if (d.label is not None and d.label.kind == "exact" and not d.negated
+                    and not d.basic_category):
+                return d.label.alternatives
+    return None
+
+
+def _children_of_labels(labels: tuple[str, ...]):
+    """The match roots of a `__ > L` pattern: the children of the nodes labelled L, in
+    preorder."""
+    def nodes(t: Tree):
+        index = t.label_index()
+        children = t.children
+        return sorted(k for lab in labels for p in index.get(lab, ()) for k in children[p])
+    return nodes
+
+
 def _root_candidates(alternatives: tuple[NodePattern, ...]):
     """A function giving the nodes worth trying as match roots (preorder), or None for all.
     Exact labels are looked up in the tree's label index; other label tests go through one
-    table lookup per node."""
+    table lookup per node; a lone `__` root that must be the child of an `L` (`__ > L`) is
+    tried at the children of the nodes labelled L."""
     exact: set[str] = set()
     tables: list[_LabelTable] = []
     root = False
     for alt in alternatives:
         d = alt.description
         if d.label is None or (d.label.kind == "any" and not d.negated):
-            return None
+            parents = _parent_labels(alt) if d.label is not None else None
+            if parents is None or len(alternatives) > 1:
+                return None
+            return _children_of_labels(tuple(sorted(set(parents))))
         if d.label.kind == "root":
             if d.negated:
                 return None
@@ -592,6 +665,71 @@ def _required_labels(node: NodePattern) -> list[tuple]:
     # Exact labels first: a dict lookup each; a regex test scans the tree's distinct labels.
     unique = list(dict.fromkeys(found))
     return sorted(unique, key=lambda key: key[0].kind != "exact" or key[1] or key[2])
+
+
+# Relations whose target is a child of the node (`<2`, `<-1` too), or its parent.
+_CHILD_RELATIONS = frozenset({"<", "<,", "<-", "<:"})
+_PARENT_RELATIONS = frozenset({">", ">,", ">-", ">:"})
+
+
+@dataclass(frozen=True)
+class LabelNeeds:
+    """What one alternative of a pattern needs of a tree to match anywhere in it: nodes that
+    pass each of `labels`, and for each (parent, child) of `edges` a node passing the first
+    with a child passing the second. (Read from the parts every match needs: not under
+    `!`, `?` or `|`.)"""
+
+    labels: tuple[_LabelTable, ...]
+    edges: tuple[tuple[_LabelTable, _LabelTable], ...]
+
+
+def _own_table(node: NodePattern) -> _LabelTable | None:
+    d = node.description
+    if d.label is None or d.label.kind in ("any", "root"):
+        return None
+    return _label_test(d.label, d.negated, d.basic_category)
+
+
+def _required_edges(node: NodePattern) -> list[tuple[_LabelTable, _LabelTable]]:
+    """The (parent, child) label tests some edge of the tree must pass for `node` to match:
+    those of the parent and child relations every match of it needs."""
+    found: list[tuple[_LabelTable, _LabelTable]] = []
+    pending: list[NodePattern] = [node]
+    while pending:
+        n = pending.pop()
+        own = _own_table(n)
+        conditions = [n.condition] if n.condition is not None else []
+        while conditions:
+            c = conditions.pop()
+            if isinstance(c, And):
+                conditions.extend(c.parts)
+            elif isinstance(c, RelatedTo):
+                pending.append(c.target)
+                target = _own_table(c.target)
+                if own is None or target is None or c.relation.chain is not None:
+                    continue
+                if c.relation.op in _CHILD_RELATIONS:
+                    found.append((own, target))
+                elif c.relation.op in _PARENT_RELATIONS:
+                    found.append((target, own))
+            elif isinstance(c, ChildSequence):
+                pending.extend(c.children)
+                if own is not None:
+                    found.extend((own, t) for t in map(_own_table, c.children) if t is not None)
+    return list({(id(a), id(b)): (a, b) for a, b in found}.values())
+
+
+def _label_needs(alternatives: tuple[NodePattern, ...]) -> tuple[LabelNeeds, ...] | None:
+    """Per alternative, what it needs of a tree (its root's own label included); None when
+    an alternative needs no label at all."""
+    needs = []
+    for alternative in alternatives:
+        required = _required_labels(alternative)
+        if not required:
+            return None
+        needs.append(LabelNeeds(tuple(_label_test(*key) for key in required),
+                                tuple(_required_edges(alternative))))
+    return tuple(needs)
 
 
 def _possibility_check(alternatives: tuple[NodePattern, ...]):
@@ -650,6 +788,8 @@ class Pattern:
         self._root_count = (self._alternatives[0].count_given_label
                             if len(self._alternatives) == 1 and self._roots is not None else None)
         self._possible = _possibility_check(ast.alternatives)
+        # What `PatternScreen` reads to screen many patterns at once.
+        self.label_needs = _label_needs(ast.alternatives)
         descriptions = [d for a in ast.alternatives for d in iter_descriptions(a)]
         self.names: frozenset[str] = frozenset(d.name for d in descriptions if d.name)
         self.variables: frozenset[str] = frozenset(
@@ -668,10 +808,12 @@ class Pattern:
         there: a cheap test a caller running many patterns can make before searching."""
         return self._possible is None or self._possible(tree)
 
-    def matches(self, tree: Tree) -> Iterator[Match]:
+    def matches(self, tree: Tree, *, screened: bool = False) -> Iterator[Match]:
         """Every match in `tree`, in Tregex's order and multiplicity; a LimitError once they
-        pass `max_matches` (a pattern such as `NP < __ < __ < __ …` has exponentially many)."""
-        if self._possible is not None and not self._possible(tree):
+        pass `max_matches` (a pattern such as `NP < __ < __ < __ …` has exponentially many).
+        `screened`: the caller has found that `tree` has the labels the pattern needs
+        (`may_match`, a `PatternScreen`), so that is not tested again."""
+        if not screened and self._possible is not None and not self._possible(tree):
             return
         alts = self._plan
         names: Names = {}
@@ -709,9 +851,10 @@ class Pattern:
             f"{self.source}: the pattern {self.text!r} matches one tree more often than "
             "allowed", self.max_matches)
 
-    def first_match(self, tree: Tree) -> Match | None:
-        """The first of `matches(tree)`, found without counting the ways that follow it."""
-        if self._possible is not None and not self._possible(tree):
+    def first_match(self, tree: Tree, *, screened: bool = False) -> Match | None:
+        """The first of `matches(tree)`, found without counting the ways that follow it;
+        `screened` as for `matches`."""
+        if not screened and self._possible is not None and not self._possible(tree):
             return None
         names: Names = {}
         vars_: Vars = {}
