@@ -9,7 +9,10 @@ the line parses as its ordinary-case form while the tree still shows what was wr
 
 An ordinary line is left alone, and so are the capitals inside it ("Press the POWER
 button"): only a line that is capitals or Title Case throughout is rewritten, and a line
-that starts in lower case (a list item whose capital was lost) gets its capital back.
+that starts in lower case (a list item whose capital was lost) gets its capital back. The
+one exception is emphasis: "Do NOT open the lid", "NEVER touch the plate" set a negation in
+capitals inside an ordinary line, and a negation is never a key's name, so it is read in
+lower case (the parser would otherwise take NOT for a noun and lose the prohibition).
 """
 
 from __future__ import annotations
@@ -22,6 +25,11 @@ MINOR_WORDS = frozenset(
     "to up via with without than then if".split())
 # PTB's escaped brackets are capitals that are not words.
 PTB_ESCAPES = frozenset({"-LRB-", "-RRB-", "-LSB-", "-RSB-", "-LCB-", "-RCB-"})
+# Negations set in capitals for emphasis inside an ordinary line: never names. NOT only after
+# the auxiliary it negates ("Do NOT open"): "Jug NOT dishwasher-safe" is a table's note.
+EMPHASIS_WORDS = frozenset({"NEVER", "N'T"})
+AUXILIARIES = frozenset("do does did must should shall can could may might will would is are "
+                        "be".split())
 
 
 def _is_word(token: str) -> bool:
@@ -53,9 +61,9 @@ def ordinary_case(tokens: Sequence[str]) -> list[str]:
     tokens = list(tokens)
     style = case_style(tokens)
     if style == "ordinary":
-        return tokens
+        return _emphasis_lowered(tokens)
     if style == "lower":
-        return [tokens[0].capitalize()] + tokens[1:]
+        return _emphasis_lowered([tokens[0].capitalize()] + tokens[1:])
     first = next(i for i, t in enumerate(tokens) if _is_word(t))
     out = []
     for i, token in enumerate(tokens):
@@ -66,4 +74,18 @@ def ordinary_case(tokens: Sequence[str]) -> list[str]:
             out.append(token[0] + token[1:].lower())
         else:
             out.append(token.lower())
+    return out
+
+
+def _emphasis_lowered(tokens: list[str]) -> list[str]:
+    """An ordinary line with its emphasised negations in lower case: "Do NOT open" → "Do not
+    open", "NEVER touch" → "Never touch", "DO NOT touch" → "Do not touch"."""
+    out = list(tokens)
+    for i, token in enumerate(tokens):
+        negation = token in EMPHASIS_WORDS or (token == "NOT" and i > 0
+                                                and tokens[i - 1].lower() in AUXILIARIES)
+        if negation:
+            out[i] = token.capitalize() if i == 0 else token.lower()
+            if i > 0 and _all_capitals(tokens[i - 1]) and tokens[i - 1].lower() in AUXILIARIES:
+                out[i - 1] = tokens[i - 1].capitalize() if i == 1 else tokens[i - 1].lower()
     return out

@@ -25,6 +25,11 @@ from manualplan.trees import Tree
     ("-LRB- A -RRB- Fill the tank .", "ordinary", "-LRB- A -RRB- Fill the tank ."),
     ("OK", "ordinary", "OK"),
     ("1 Lift the Lid", "ordinary", "1 Lift the Lid"),
+    ("Do NOT open the lid .", "ordinary", "Do not open the lid ."),      # emphasis, not a name
+    ("NEVER touch the plate", "ordinary", "Never touch the plate"),
+    ("DO N'T touch the hot plate", "ordinary", "Do n't touch the hot plate"),
+    ("Press the DO key .", "ordinary", "Press the DO key ."),            # DO alone is a name
+    ("- Jug NOT dishwasher-safe", "ordinary", "- Jug NOT dishwasher-safe"),  # no auxiliary
 ])
 def test_ordinary_case_view(line, style, view):
     tokens = line.split()
