@@ -557,3 +557,92 @@ def test_a_dropped_object_step_keeps_its_own_place(compile_trees):
     assert steps(plan) == [("lift", "jug"), ("set", "jug"), ("wipe", "lid"), ("place", "lid")]
     explicit = [s for s in plan.steps if not s.implied]
     assert (explicit[1].location.object.head, explicit[3].location.object.head) == ("stand", "tray")
+
+
+# -- prohibitions worded as advice, notices and emphasis (round 3) ----------------------------
+
+def test_not_recommended_is_a_prohibition_of_the_advised_action(compile_trees):
+    plan = compile_trees(
+        "(ROOT (S (NP (PRP It)) (VP (VBZ is) (RB not) (VP (VBN recommended) (S (VP (TO to) (VP (VB use) "
+        "(NP (DT the) (NN fryer)) (PP (IN on) (NP (DT a) (NN worktop)))))))) (. .)))",
+        "(ROOT (S (S (VP (VBG Using) (NP (DT the) (NN blender)) (PP (IN without) (NP (DT the) (NN lid))))) "
+        "(VP (VBZ is) (RB not) (VP (VBN recommended))) (. .)))",
+        "(ROOT (S (NP (PRP It)) (VP (VBZ is) (VP (VBN recommended) (S (VP (TO to) (VP (VB descale) "
+        "(NP (PRP it))))))) (. .)))")
+    assert forbidden(plan) == [("use", "fryer"), ("use", "blender")]
+    assert plan.constraints[0].location.object.head == "worktop"
+    assert steps(plan) == []
+
+
+def test_no_gerund_notice_forbids_the_gerund_but_a_fault_name_does_not(compile_trees):
+    plan = compile_trees(
+        "(ROOT (NP (NP (DT No) (NN smoking)) (PP (IN near) (NP (DT the) (NN heater))) (. .)))",
+        "(ROOT (NP (NP (DT No) (NN heating)) (. .)))")
+    assert forbidden(plan) == [("smoke", None)]
+    assert steps(plan) == []
+
+
+def test_allow_someone_to_forbids_the_allowing_not_the_infinitive(compile_trees):
+    plan = compile_trees(
+        "(ROOT (S (VP (VB Do) (RB not) (VP (VB allow) (NP (NNS children) (S (VP (TO to) (VP (VB play) "
+        "(PP (IN with) (NP (DT the) (NN packaging))))))))) (. .)))",
+        "(ROOT (S (VP (VB Do) (RB n't) (VP (VB let) (S (NP (DT the) (NN power) (NN cord)) (VP (VB hang) "
+        "(PP (IN over) (NP (DT the) (NN edge))))))) (. .)))")
+    assert forbidden(plan) == [("allow", "children"), ("let", "cord")]
+
+
+def test_avoid_a_gerund_read_as_a_modifier_forbids_the_gerund(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Avoid) (NP (JJ dropping) (NN food)) (PP (IN into) "
+                         "(NP (DT the) (NN oil)))) (. .)))")
+    assert forbidden(plan) == [("drop", "food")]
+    assert steps(plan) == []
+
+
+def test_a_split_modifier_distributes_over_coordinated_heads(compile_trees):
+    plan = compile_trees("(ROOT (S (ADVP (RB Never)) (VP (VB block) (NP (DT the) (NN air)) (NP (NNS inlets) "
+                         "(CC or) (NNS outlets))) (. .)))")
+    assert forbidden(plan) == [("block", "inlets"), ("block", "outlets")]
+    assert [c.object.modifiers for c in plan.constraints] == [("air",), ("air",)]
+
+
+def test_let_cool_down_then_or_and_the_next_step(compile_trees):
+    plan = compile_trees(
+        "(ROOT (S (VP (VB Let) (S (NP (DT the) (NN iron)) (VP (VP (VB cool) (PRT (RP down))) (, ,) (ADVP (RB then)) "
+        "(VP (VB empty) (NP (DT the) (NN tank)))))) (. .)))",
+        "(ROOT (S (VP (VB Let) (S (NP (DT the) (NN oil)) (VP (VB cool) (PRT (RP down)) (CC and) (VB discard) "
+        "(NP (PRP it))))) (. .)))")
+    assert steps(plan) == [("let", "iron"), ("empty", "tank"), ("let", "oil"), ("discard", "oil")]
+
+
+def test_never_between_conjuncts_forbids_only_the_conjunct_after_it(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VP (VB Keep) (NP (DT the) (NN cord)) (ADVP (RB away) (PP (IN from) "
+                         "(NP (JJ hot) (NNS surfaces))))) (CC and) (ADVP (RB never)) (VP (VB let) (S (NP (PRP it)) "
+                         "(VP (VB hang))))) (. .)))")
+    assert steps(plan) == [("keep", "cord")]
+    assert forbidden(plan) == [("let", "cord")]
+
+
+def test_a_semicolon_ends_the_negation_and_starts_an_instruction(compile_trees):
+    plan = compile_trees(
+        "(ROOT (S (VP (VB Do) (RB not) (VP (VB touch) (NP (DT the) (NN plug)) (PP (IN with) (NP (JJ wet) "
+        "(NNS hands))) (: ;) (ADVP (RB always)) (S (VP (VB dry) (NP (PRP$ your) (NNS hands)))))) (. .)))",
+        "(ROOT (S (VP (VB Do) (RB not) (VP (VB cover) (: –) (VP (VB risk) (NP (NN fire))))) (. .)))")
+    assert forbidden(plan)[:2] == [("touch", "plug"), ("cover", None)]
+    assert steps(plan) == [("dry", "hands")]        # a dash gives a reason, no instruction
+
+
+def test_a_prohibition_after_a_statement_and_a_semicolon_refers_to_its_subject(compile_trees):
+    plan = compile_trees(
+        "(ROOT (S (NP (NP (DT The) (NN glass) (NN jug)) (SBAR (S (VP (VBZ is) (ADJP (JJ fragile)))))) (: ;) "
+        "(ADVP (RB never)) (VP (VBD put) (NP (PRP it)) (PP (IN on) (NP (DT a) (NN hob)))) (. .)))",
+        "(ROOT (S (NP (DT The) (NN lid)) (VP (VBZ gets) (SBAR (S (NP (JJ hot)) (: ;) (VP (VBP do) (RB not) "
+        "(VP (VB touch) (NP (PRP it))))))) (. .)))")
+    assert forbidden(plan) == [("put", "jug"), ("touch", "lid")]
+    assert steps(plan) == []
+
+
+def test_make_sure_you_never_is_a_prohibition(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Make) (ADJP (JJ sure) (SBAR (S (NP (PRP you)) (ADVP (RB never)) "
+                         "(VP (VBP fill) (NP (DT the) (NN tank)) (PP (IN beyond) (NP (DT the) (NN line)))))))) (. .)))")
+    assert forbidden(plan) == [("fill", "tank")]
+    assert plan.checks == ()
