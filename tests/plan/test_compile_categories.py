@@ -646,3 +646,30 @@ def test_make_sure_you_never_is_a_prohibition(compile_trees):
                          "(VP (VBP fill) (NP (DT the) (NN tank)) (PP (IN beyond) (NP (DT the) (NN line)))))))) (. .)))")
     assert forbidden(plan) == [("fill", "tank")]
     assert plan.checks == ()
+
+
+def test_or_any_other_liquid_is_another_place_not_another_object(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Do) (RB not) (VP (VB immerse) (NP (NP (DT the) (NN kettle)) (, ,) "
+                         "(NP (NP (NN base) (CC or) (NN cord)) (PP (IN in) (NP (NN water)))) (CC or) "
+                         "(NP (DT any) (JJ other) (NN liquid))))) (. .)))")
+    assert sorted(set(forbidden(plan))) == [("immerse", "base"), ("immerse", "cord"), ("immerse", "kettle")]
+    assert {c.location.object.head for c in plan.constraints} == {"water", "liquid"}
+
+
+def test_several_times_is_no_object(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Rinse) (NP (JJ several) (NNS times)) (PP (IN with) "
+                         "(NP (JJ fresh) (NN water)))) (. .)))")
+    assert steps(plan) == [("rinse", None)]
+
+
+def test_a_fronted_purpose_clause_gives_the_pronoun_its_antecedent(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB Use) (NP (JJ filtered) (NN water))) (. .)))",
+                         "(ROOT (S (S (VP (TO To) (VP (VB remove) (NP (DT the) (NN lid))))) (, ,) "
+                         "(VP (VB twist) (NP (PRP it)) (ADVP (RB anticlockwise))) (. .)))")
+    assert steps(plan) == [("use", "water"), ("twist", "lid")]
+
+
+def test_a_how_to_heading_is_no_step_but_names_what_follows(compile_trees):
+    plan = compile_trees("(ROOT (S (VP (VB How) (S (VP (TO to) (VP (VB descale) (NP (PRP$ your) (NN kettle)))))) (. .)))",
+                         "(ROOT (S (VP (VB Fill) (NP (PRP it)) (PP (IN with) (NP (NN water)))) (. .)))")
+    assert steps(plan) == [("fill", "kettle")]
