@@ -673,3 +673,31 @@ def test_a_how_to_heading_is_no_step_but_names_what_follows(compile_trees):
     plan = compile_trees("(ROOT (S (VP (VB How) (S (VP (TO to) (VP (VB descale) (NP (PRP$ your) (NN kettle)))))) (. .)))",
                          "(ROOT (S (VP (VB Fill) (NP (PRP it)) (PP (IN with) (NP (NN water)))) (. .)))")
     assert steps(plan) == [("fill", "kettle")]
+
+
+def test_never_before_the_clause_of_its_verb_still_forbids(compile_trees):
+    plan = compile_trees(
+        "(ROOT (S (VP (VB Please) (ADVP (RB never)) (S (VP (VB leave) (NP (DT the) (NN iron)) (ADJP (JJ unattended))))) (. .)))",
+        "(ROOT (S (VP (VB Take) (NP (NN care)) (ADVP (RB never)) (S (VP (TO to) (VP (VB touch) "
+        "(NP (DT the) (NN element)))))) (. .)))",
+        "(ROOT (S (SBAR (WHADVP (WRB When)) (S (VP (VBG cleaning)))) (, ,) (VP (VB never) (NP (NN spray) (NN water)) "
+        "(PP (IN on) (NP (DT the) (NN panel)))) (. .)))")
+    assert forbidden(plan) == [("leave", "iron"), ("touch", "element"), ("spray", "water")]
+    assert steps(plan) == []
+
+
+def test_its_a_good_idea_to_is_a_step(compile_trees):
+    plan = compile_trees("(ROOT (S (NP (PRP It)) (VP (VBZ 's) (NP (DT a) (JJ good) (NN idea) (S (VP (TO to) "
+                         "(VP (VB descale) (NP (DT the) (NN kettle))))))) (. .)))")
+    assert steps(plan) == [("descale", "kettle")]
+
+
+def test_places_coordinated_with_different_relations_are_each_forbidden(compile_trees):
+    plan = compile_trees(
+        "(ROOT (S (ADVP (RB Never)) (VP (VB place) (NP (DT the) (NN heater)) (PP (IN on) (NP (NP (DT a) (NN carpet)) "
+        "(CC or) (NP (JJ next)))) (PP (TO to) (NP (DT a) (NN radiator)))) (. .)))",
+        "(ROOT (S (ADVP (RB Never)) (VP (VP (VB use) (NP (DT the) (NN steamer)) (PP (IN on) (NP (NN leather)))) "
+        "(CC or) (VP (VB near) (NP (DT a) (NN window)))) (. .)))")
+    assert [(c.action, c.object.head, c.location.object.head) for c in plan.constraints] == [
+        ("place", "heater", "carpet"), ("place", "heater", "radiator"),
+        ("use", "steamer", "leather"), ("use", "steamer", "window")]
