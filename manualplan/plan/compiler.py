@@ -327,8 +327,9 @@ class _PlanBuilder:
                 drafts = self._drafts(rec, sent, records)
                 for draft in drafts:
                     self._add_draft(draft, sent)
-                group += [d.object for d in drafts if d.object is not None
-                          and d.object not in group]
+                    # One draft per place too: "never on A or B" mentions one thing.
+                    if draft.object is not None and draft.object not in group:
+                        group.append(draft.object)
                 if _field(rec, "object") is not None:
                     ends.append(_field(rec, "object"))
             if group and ends:

@@ -701,3 +701,11 @@ def test_places_coordinated_with_different_relations_are_each_forbidden(compile_
     assert [(c.action, c.object.head, c.location.object.head) for c in plan.constraints] == [
         ("place", "heater", "carpet"), ("place", "heater", "radiator"),
         ("use", "steamer", "leather"), ("use", "steamer", "window")]
+
+
+def test_a_thing_forbidden_at_two_places_is_one_antecedent(compile_trees):
+    plan = compile_trees(
+        "(ROOT (S (ADVP (RB Never)) (VP (VB use) (NP (DT the) (NN steamer)) (PP (IN on) (NP (NN leather) (CC or) "
+        "(NN suede)))) (. .)))",
+        "(ROOT (S (VP (VB Do) (RB not) (VP (VB use) (NP (PRP it)) (PP (IN in) (NP (DT a) (NN bathroom))))) (. .)))")
+    assert forbidden(plan) == [("use", "steamer")] * 3
