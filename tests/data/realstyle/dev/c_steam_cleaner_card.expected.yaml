@@ -4,8 +4,8 @@ steps:
   - {line: 3, action: unscrew, object: cap, categories: [layout, telegraphic]}
   - {line: 3, action: fill, object: tank, categories: [layout, telegraphic]}
   - {line: 3, action: refit, object: cap, categories: [layout, telegraphic]}
-  - {line: 6, action: plug in, object: null, categories: [layout, telegraphic, coordination]}
-  - {line: 6, action: switch on, object: null, categories: [layout, telegraphic, coordination]}
+  - {line: 6, action: plug in, object: cleaner, categories: [layout, coordination]}
+  - {line: 6, action: switch on, object: cleaner, categories: [layout, pronoun, coordination]}
   - {line: 7, action: wait, object: null, categories: [layout, telegraphic]}
   - {line: 9, action: hold, object: nozzle, categories: [layout, telegraphic]}
   - {line: 9, action: press, object: trigger, categories: [layout, telegraphic]}
