@@ -1,6 +1,6 @@
 """An on-disk cache of parses, so re-running after a rule edit costs no parsing.
 
-Keyed by parser name, model version and the exact token sequence; stored in
+Keyed by parser name, model version, input-view version and the exact token sequence; stored in
 one sqlite3 file (WAL mode: concurrent runs read while one writes). The cache
 is an optimisation only: if it cannot be opened, read or written (corrupt
 file, read-only directory, a lock held too long) it says so once through
@@ -20,6 +20,7 @@ from pathlib import Path
 
 from manualplan.errors import ManualplanWarning
 from manualplan.parse.backend import ParseOutcome
+from manualplan.parse.casing import VIEWS_VERSION
 from manualplan.trees import Tree
 
 CACHE_FILE = "parses-v1.sqlite3"
@@ -42,8 +43,9 @@ def default_cache_directory() -> Path:
 
 
 def cache_key(parser: str, model: str, tokens: Sequence[str]) -> str:
-    """The key of one parse: a digest of the parser's name, its model and the exact tokens."""
-    payload = json.dumps([parser, model, list(tokens)], ensure_ascii=False)
+    """The key of one parse: a digest of the parser's name, its model, the version of the
+    input views both parsers parse through (`casing.VIEWS_VERSION`) and the exact tokens."""
+    payload = json.dumps([parser, model, VIEWS_VERSION, list(tokens)], ensure_ascii=False)
     return hashlib.sha256(payload.encode("utf-8", "surrogatepass")).hexdigest()
 
 

@@ -19,6 +19,10 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+# The parse cache's keys include this: a change to the views below changes what a line parses
+# as, so the parses cached before it must not be found. Raise it with every such change.
+VIEWS_VERSION = 2
+
 # Words that Title Case leaves in lower case; they say nothing about the line's case.
 MINOR_WORDS = frozenset(
     "a an the and or nor but so yet as at by for from in into of off on onto out over per "

@@ -33,3 +33,12 @@ def test_cache_warnings_print_as_one_plain_line(tmp_path, capsys, monkeypatch):
         f"manualplan compile: warning: cannot use the parse cache directory {tmp_path / 'cache'} "
         f"({tmp_path / 'cache'} is a file, not a directory); parsing without it "
         "(set MANUALPLAN_CACHE_DIR to a writable directory)"]
+
+
+def test_a_change_of_the_input_views_is_a_change_of_key(monkeypatch):
+    # A parse cached before "Do NOT open" was read in lower case must not be found after.
+    import manualplan.parse.cache as cache
+    words = ["Do", "NOT", "open", "the", "lid", "."]
+    before = cache.cache_key("pcfg", "m", words)
+    monkeypatch.setattr(cache, "VIEWS_VERSION", cache.VIEWS_VERSION + 1)
+    assert cache.cache_key("pcfg", "m", words) != before
