@@ -75,6 +75,13 @@ def render_table(plan, source_text: str | None = None) -> str:
             notes.append("implied")
         if step.times != 1:
             notes.append(f"×{step.times}")
+        if step.setting:
+            notes.append(step.setting.text)
+        if step.duration:
+            d = step.duration
+            notes.append(f"{d.text} ({d.seconds:g}" + (f"–{d.upto:g}" if d.upto else "") + " s)")
+        if step.schedule:
+            notes.append(f"{step.schedule.text} (schedule)")
         if step.condition:
             notes.append(step.condition.text)
         if step.until:
@@ -99,8 +106,10 @@ def render_table(plan, source_text: str | None = None) -> str:
         lines.append("Prohibitions:")
         for c in plan.constraints:
             where = f" {c.location.relation} {c.location.object.name}" if c.location else ""
+            when = f" {c.condition.text}" if c.condition else ""
             label = f"  [{c.label}]" if c.label else ""
-            lines.append(f"  {c.sentence}: do not {c.action} {_object_text(c.object)}{where}{label}")
+            lines.append(f"  {c.sentence}: do not {c.action} {_object_text(c.object)}{where}"
+                         f"{when}{label}")
     if plan.checks:
         lines.append("")
         lines.append("Checks:")

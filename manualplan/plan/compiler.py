@@ -21,6 +21,8 @@ Record types the shipped rules emit (rules/30-extract.rules, rules/40-attach.rul
 - `until`     scope, clause ("until …")               applies to the actions inside the scope
 - `check`     subject, state, clause               a state to verify ("Make sure the lid is closed")
 - `mention`   mention: an NP the text introduces outside any step (a pronoun's antecedent)
+- `setting`, `duration`, `schedule`   scope, phrase…: amounts (rules/45-amounts.rules), read by
+                                   plan/amounts.py, which claims the words they state
 - `aside`     clause, why                         a clause that is no step, and why
                                                    (purpose, description, caution, question,
                                                    heading): what `--explain` says of a
@@ -36,9 +38,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from itertools import groupby
 
+from manualplan.plan.amounts import SentenceAmounts
 from manualplan.plan.lexicon import VerbLexicon
 from manualplan.plan.model import (ActionKind, Check, Condition, Constraint, Diagnostic,
-                                   Location, Mood, ObjectRef, Plan, SentenceInfo, Step)
+                                   Duration, Location, Mood, ObjectRef, Plan, Schedule,
+                                   SentenceInfo, Setting, Step)
 from manualplan.plan.objects import (PLURAL_PRONOUNS, PRONOUNS, NounPhrase, detokenize,
                                      is_symbol, noun_phrases)
 
@@ -148,11 +152,13 @@ class _SentenceRecords:
     checks: tuple
     mentions: tuple
     asides: tuple
+    amounts: SentenceAmounts
 
     @classmethod
-    def of(cls, records) -> "_SentenceRecords":
+    def of(cls, amounts: SentenceAmounts) -> "_SentenceRecords":
+        """The records the sentence's amounts left (see plan/amounts.py), grouped."""
         by_type: dict[str, list] = {}
-        for r in records:
+        for r in amounts.records:
             by_type.setdefault(_type(r), []).append(r)
         actions = sorted(by_type.get("action", ()), key=lambda r: _field(r, "verb").first_leaf)
         locations: dict[int, object] = {}
@@ -160,7 +166,7 @@ class _SentenceRecords:
             locations.setdefault(_field(r, "vp").node, r)
         modifiers = tuple(r for t in MODIFIER_TYPES for r in by_type.get(t, ()))
         return cls(tuple(actions), locations, modifiers, tuple(by_type.get("check", ())),
-                   tuple(by_type.get("mention", ())), tuple(by_type.get("aside", ())))
+                   tuple(by_type.get("mention", ())), tuple(by_type.get("aside", ())), amounts)
 
 
 # -- drafting steps from records ---------------------------------------------------------------
@@ -184,16 +190,21 @@ class _Draft:
     negated: bool = False
     contrast: Location | None = None     # also forbidden there (`contrast` record)
     label: str | None = None
+    setting: Setting | None = None       # amounts (plan/amounts.py)
+    duration: Duration | None = None
+    schedule: Schedule | None = None
 
     def to_step(self, step_id: str) -> Step:
         return Step(id=step_id, sentence=self.sentence, action=self.action, kind=self.kind,
                     verb=self.verb, object=self.object, location=self.location, times=self.times,
                     condition=self.condition, until=self.until, implied=False, rule=self.rule,
-                    mood=self.mood, span=self.span, label=self.label)
+                    mood=self.mood, span=self.span, label=self.label, setting=self.setting,
+                    duration=self.duration, schedule=self.schedule)
 
     def to_constraint(self, location: Location | None) -> Constraint:
         return Constraint(self.sentence, "forbid", self.action, self.object, self.rule,
-                          location=location, mood=self.mood, span=self.span, label=self.label)
+                          location=location, mood=self.mood, action_kind=self.kind,
+                          span=self.span, label=self.label, condition=self.condition)
 
 
 @dataclass
@@ -240,7 +251,7 @@ class _PlanBuilder:
     def add(self, sent: SentenceInput) -> None:
         for w in sent.warnings:
             self.diagnostics.append(Diagnostic("warning", w, sent.index, sent.span))
-        records = _SentenceRecords.of(sent.records)
+        records = _SentenceRecords.of(SentenceAmounts.of(sent.records, self._kind))
         for m in records.mentions:
             self._mention(sent.index, _field(m, "mention"))
         steps_before, constraints_before = len(self.steps), len(self.constraints)
@@ -333,10 +344,7 @@ class _PlanBuilder:
                 "as one; no step made from it", sent.index, _char_span([verb], sent)))
             return []
         particle = _field(rec, "particle")
-        particle_text = " ".join(w.lower() for w in particle.words) if particle else ""
-        lemma = self.lexicon.lemma(verb.words[0], verb.tags[0] if verb.tags else "")
-        action = f"{lemma} {particle_text}".strip()
-        kind = self.lexicon.kind(lemma, particle_text)
+        action, kind = self._action(rec)
         obj_span = _field(rec, "object")
         phrases = self.phrases(obj_span) if obj_span else ()
         at = (sent.index, obj_span.first_leaf if obj_span else verb.first_leaf)
@@ -351,11 +359,23 @@ class _PlanBuilder:
                       span=_char_span(spans, sent), label=sent.label,
                       mood=Mood.PASSIVE if _field(rec, "mood") == "passive" else Mood.IMPERATIVE)
         base = self._apply_modifiers(base, verb.first_leaf, records.modifiers, sent, at, objects)
+        base = replace(base, **records.amounts.changes(verb.node, kind))
         drafts = [replace(base, object=obj) for obj in objects] or [base]
         if location is not None and location_record is not None:
             self._mention(sent.index, _field(location_record, "place"),
                           resolved=(location.object,), place=True)
         return drafts
+
+    def _action(self, rec) -> tuple[str, ActionKind]:
+        """The action an action record names (the verb's lemma, its particle appended) and
+        the robot primitive it maps to."""
+        verb, particle = _field(rec, "verb"), _field(rec, "particle")
+        particle_text = " ".join(w.lower() for w in particle.words) if particle else ""
+        lemma = self.lexicon.lemma(verb.words[0], verb.tags[0] if verb.tags else "")
+        return f"{lemma} {particle_text}".strip(), self.lexicon.kind(lemma, particle_text)
+
+    def _kind(self, rec) -> ActionKind:
+        return self._action(rec)[1]
 
     def _location(self, record, sent, at, objects) -> Location | None:
         if record is None:

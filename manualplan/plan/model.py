@@ -130,6 +130,57 @@ class Condition:
         return cls.from_text(text) if text else None
 
 
+# Amounts: what the text says about how far, how long and how often (read by plan/amounts.py).
+Seconds = Annotated[float, Json(minimum=0, noun="a number of seconds")]
+TurnDirection = Literal["clockwise", "counterclockwise"]
+ScheduleUnit = Literal["hour", "day", "week", "month", "year", "use"]
+
+
+@dataclass(frozen=True)
+class Setting:
+    """Where a `turn` step puts its control, as the text says: `to` a position ("to 4", "to
+    position 3", "to MAX", "to 3 minutes"), `by` an angle ("a quarter turn", "90 degrees",
+    "clockwise" alone: by an angle the text leaves open) or `fully` ("all the way", "as far as
+    it will go"), in a `direction` if it gives one. `text` is the phrase as written.
+
+    A `to` setting has a `value` (4; 3 of "3 minutes", with `unit` "minute") or a `label`
+    ("max", lowercase), or neither when the text leaves it open ("to the desired setting");
+    the world's knob says which angle each one is. A `by` setting's `angle` is in radians.
+    """
+
+    text: Text
+    mode: Literal["to", "by", "fully"]
+    value: float | None = written_when_set()
+    unit: str | None = written_when_set()
+    label: str | None = written_when_set()
+    angle: float | None = written_when_set()
+    direction: TurnDirection | None = written_when_set()
+
+
+@dataclass(frozen=True)
+class Duration:
+    """How long a step lasts or waits, as the text says: "for 20 minutes", "20 min.", "half an
+    hour", "10-15 seconds" (`seconds` 10, `upto` 15), "at least 30 minutes" (`bound`), "a few
+    minutes" and "overnight" (about 3 minutes, about 8 hours). `text` is the phrase as written."""
+
+    text: Text
+    seconds: Seconds
+    upto: Seconds | None = written_when_set()
+    bound: Literal["about", "at least", "at most"] | None = written_when_set()
+
+
+@dataclass(frozen=True)
+class Schedule:
+    """How often the text says to do a step, kept as a schedule, never as repetitions now:
+    "once a week" (`times` 1 `every` 1 `unit` week), "twice a month", "every 3 months",
+    "after each use" (unit use), "daily"; "regularly" has no period."""
+
+    text: Text
+    times: Count = 1
+    every: float | None = written_when_set()
+    unit: ScheduleUnit | None = written_when_set()
+
+
 @dataclass(frozen=True)
 class Step:
     """One thing the robot does, with what, where, how often and when, and the rule (and the
@@ -150,12 +201,17 @@ class Step:
     mood: Mood = Mood.IMPERATIVE
     span: Span | None = written_when_set()
     label: Text | None = written_when_set()    # WARNING, NOTE, TIP… in front of its sentence
+    setting: Setting | None = written_when_set()     # turn: to what, or by how much
+    duration: Duration | None = written_when_set()   # wait, hold, soak: for how long
+    schedule: Schedule | None = written_when_set()   # how often (the step runs once now)
 
 
 @dataclass(frozen=True)
 class Constraint:
     """Something the text forbids ("Do not remove the lid"): never a step. `location` is
-    where it is forbidden ("never into an extension lead")."""
+    where it is forbidden ("never into an extension lead"), `condition` when ("Do not open the
+    lid while brewing"); `action_kind` is the robot primitive the forbidden verb names, which
+    tells the simulator what to watch (a contact, a joint, a region)."""
 
     sentence: SentenceNumber | None
     kind: Literal["forbid"] = absent_reads_as("forbid")
@@ -164,8 +220,10 @@ class Constraint:
     rule: str = ""
     location: Location | None = None
     mood: Mood = Mood.IMPERATIVE
+    action_kind: ActionKind = ActionKind.OTHER
     span: Span | None = written_when_set()
     label: Text | None = written_when_set()
+    condition: Condition | None = written_when_set()
 
 
 @dataclass(frozen=True)
