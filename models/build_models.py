@@ -403,12 +403,15 @@ def coffee_maker() -> Model:
          span_box("head_front", (-0.17, -0.15), (-0.12, 0.12), head, DARK),
          span_box("head_back", (-0.05, -0.03), (-0.12, 0.12), head, DARK),
          span_box("head_left", (-0.15, -0.05), (0.05, 0.12), head, DARK),
-         span_box("head_right", (-0.15, -0.05), (-0.12, -0.05), head, DARK),
-         span_box("housing_floor", (-0.15, -0.05), (-0.05, 0.05), (head[0], head[1] - 0.05),
-                  GREY)),
-        4.0,
-        frames=(Frame("kcup_housing", (-0.1, 0.0, head[1] - 0.05)),
-                Frame("hot_water_tank", (0.05, -0.16, 0.14))))
+         span_box("head_right", (-0.15, -0.05), (-0.12, -0.05), head, DARK)),
+        3.8,
+        frames=(Frame("hot_water_tank", (0.05, -0.16, 0.14)),))
+    # The pocket's floor is a link of its own (welded), the one surface a K-Cup is set on.
+    housing = Link(
+        "housing_floor", (span_box("pocket_floor", (-0.15, -0.05), (-0.05, 0.05),
+                                   (head[0], head[1] - 0.05), GREY),),
+        0.2, frames=(Frame("kcup_housing", (-0.1, 0.0, head[1] - 0.05)),))
+    housing_weld = Joint("housing_floor_mount", "fixed", "body", "housing_floor")
     drip_tray = Link(
         "drip_tray", (span_box("tray", (-0.16, -0.04), (-0.07, 0.07), (0.03, 0.045), GREY),),
         0.2, frames=(Frame("dispense_area", (-0.1, 0.0, 0.045)),))
@@ -446,8 +449,8 @@ def coffee_maker() -> Model:
     return Model(
         "coffee_maker",
         "A single-serve (K-Cup) coffee maker: tank cover, front facing, K-Cup housing, drip tray.",
-        (body, drip_tray, facing, cover, brew, marking),
-        (tray_weld, facing_hinge, cover_hinge, brew_joint, marking_joint))
+        (body, housing, drip_tray, facing, cover, brew, marking),
+        (housing_weld, tray_weld, facing_hinge, cover_hinge, brew_joint, marking_joint))
 
 
 def microwave() -> Model:
@@ -457,14 +460,18 @@ def microwave() -> Model:
     # so that, open by 1 rad, its handle stays clear of a PR2 standing before the panel.
     body = Link(
         "body",
-        (span_box("floor", (-0.16, 0.18), (-0.07, 0.22), (0.0, 0.02), GREY),
-         span_box("roof", (-0.16, 0.18), (-0.07, 0.22), (0.28, 0.3), GREY),
+        (span_box("roof", (-0.16, 0.18), (-0.07, 0.22), (0.28, 0.3), GREY),
          span_box("back_wall", (0.16, 0.18), (-0.07, 0.22), (0.02, 0.28), GREY),
          span_box("left_wall", (-0.16, 0.16), (0.2, 0.22), (0.02, 0.28), GREY),
          span_box("partition", (-0.16, 0.16), (-0.09, -0.07), (0.02, 0.28), GREY),
          span_box("control_panel", (-0.18, 0.18), (-0.22, -0.09), (0.0, 0.3), DARK)),
-        12.0,
-        frames=(Frame("cavity_floor", (0.0, 0.065, 0.02)),))
+        11.0)
+    # The cavity's floor is a link of its own (welded): a cup is set down on it, and the
+    # robot may touch that surface, but not the walls or the panel around it.
+    floor = Link(
+        "oven_floor", (span_box("floor", (-0.16, 0.18), (-0.07, 0.22), (0.0, 0.02), GREY),),
+        1.0, frames=(Frame("cavity_floor", (0.0, 0.065, 0.02)),))
+    floor_weld = Joint("oven_floor_mount", "fixed", "body", "oven_floor")
     door = Link(
         "door",
         (span_box("door_panel", (0.0, 0.02), (-0.3, 0.0), (0.02, 0.28), GLASS),
@@ -487,7 +494,8 @@ def microwave() -> Model:
     start, start_joint = button("start_button", "body", -0.18, panel_y, 0.19, GREEN)
     stop, stop_joint = button("stop_button", "body", -0.18, panel_y, 0.14, RED)
     return Model("microwave", "A microwave oven: hinged door with handle, timer knob, start/stop keys.",
-                 (body, door, knob, start, stop), (door_hinge, knob_joint, start_joint, stop_joint))
+                 (body, floor, door, knob, start, stop),
+                 (floor_weld, door_hinge, knob_joint, start_joint, stop_joint))
 
 
 ALL_MODELS = (counter, thermos_pot, cup, coffee_cup, kcup, coffee_maker, microwave)

@@ -1,5 +1,6 @@
 # Text 2 ("how to operate"): a single-serve coffee maker on a counter, a K-Cup and a coffee
-# cup beside it. The hot water tank has opened (step 6 of the manual), so its cover starts up.
+# cup beside it. The tank cover starts closed; the water marking button releases it (step 6
+# of the manual: "the hot water tank will open automatically"), a cause the manifest declares.
 # The PR2 is added by the scene; it starts at `manualplan.robot.base`, facing +x.
 directives:
 - add_model:
@@ -12,7 +13,6 @@ directives:
 - add_model:
     name: coffee_maker
     file: package://manualplan/coffee_maker.sdf
-    default_joint_positions: {tank_cover_hinge: [1.1]}
 - add_weld:
     parent: counter::top_surface
     child: coffee_maker::body
@@ -30,6 +30,9 @@ manualplan:
   robot:
     base: [-0.15, 0.0, 0.0]   # back from the counter: at x = 0 the ready arm rests on the facing
     joints: {torso_lift_joint: 0.2}
+  causes:
+  - when: water marking button        # pressed past its threshold, it releases the cover's latch
+    opens: Hot Water Tank cover       # and the cover springs open to its stop
   regions:
     kcup_housing:
       frame: coffee_maker::kcup_housing

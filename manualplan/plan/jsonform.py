@@ -6,7 +6,9 @@ field is one line in the model (and `python -m manualplan.plan.schema` to republ
 
 A field's JSON key is its name; its JSON value follows its annotation:
 
-    str, int, bool               string, integer, boolean
+    str, int, float, bool        string, integer, number, boolean
+    Any                          any JSON value
+    dict[str, X]                 an object whose values are X (a report's measurements)
     Literal["a", "b"], an Enum   one of the values (an Enum: its members' values)
     tuple[X, ...]                an array of X
     tuple[X, X]                  an array of exactly two X
@@ -107,6 +109,7 @@ class _Shape:
     length: int | None                   # …and their fixed number (None: any)
     record: bool                         # a dataclass read field by field
     custom: bool                         # a class with JSON_TYPE, read by its from_json
+    mapping: _Value | None               # dict[str, X]: the values' X
     typed_dict: bool
     section: bool                        # a list of records: steps, sentences…
 
@@ -145,6 +148,13 @@ def _fields(cls: type) -> tuple[_Field, ...]:
 
 @cache
 def _shape(base: Any) -> _Shape:
+    if base is Any:
+        return _Shape(object, None, None, None, False, False, None, False, False)
+    if typing.get_origin(base) is dict:
+        key, value = typing.get_args(base)
+        if key is not str:
+            raise TypeError(f"a JSON object's keys are strings, not {key}")
+        return _Shape(dict, None, None, None, False, False, _value(value), False, False)
     custom = hasattr(base, "JSON_TYPE")
     record = dataclasses.is_dataclass(base) and isinstance(base, type) and not custom
     typed_dict = typing.is_typeddict(base)
@@ -165,7 +175,7 @@ def _shape(base: Any) -> _Shape:
     json_type = (base.JSON_TYPE if custom else type(choices[0]) if choices
                  else list if item else dict if record or typed_dict else base)
     section = item is not None and _shape(item.base).record
-    return _Shape(json_type, choices, item, length, record, custom, typed_dict, section)
+    return _Shape(json_type, choices, item, length, record, custom, None, typed_dict, section)
 
 
 # ----------------------------------------------------------------------------------- writing
@@ -176,10 +186,12 @@ def encode(value: Any) -> Any:
         return value.value
     if value is None or isinstance(value, (str, int, float)):
         return value
+    if isinstance(value, list):
+        return [encode(item) for item in value]
     if isinstance(value, tuple):
         return [encode(item) for item in value]
     if isinstance(value, dict):
-        return dict(value)
+        return {key: encode(item) for key, item in value.items()}
     if hasattr(type(value), "JSON_TYPE"):
         return value.to_json()
     data = {}
@@ -193,8 +205,8 @@ def encode(value: Any) -> Any:
 
 # ----------------------------------------------------------------------------------- reading
 
-_JSON_NAMES = {str: "a string", int: "an integer", bool: "true or false", list: "a list",
-               dict: "an object", type(None): "null"}
+_JSON_NAMES = {str: "a string", int: "an integer", float: "a number", bool: "true or false",
+               list: "a list", dict: "an object", type(None): "null"}
 
 
 def decode(cls: type, data: Any, where: str) -> Any:
@@ -221,6 +233,10 @@ def _decode_value(value: _Value, data: Any, where: str) -> Any:
     shape = _shape(base)
     if keywords and keywords.numbers_as_text and _is_int(data):
         data = str(data)
+    if shape.json_type is object:
+        return data
+    if shape.json_type is float and _is_int(data):
+        data = float(data)
     if not isinstance(data, shape.json_type) or (
             isinstance(data, bool) and shape.json_type is not bool):
         wanted = _JSON_NAMES[shape.json_type] + (" or null" if value.nullable else "")
@@ -236,6 +252,9 @@ def _decode_value(value: _Value, data: Any, where: str) -> Any:
         return base(data) if isinstance(base, type) else data
     if shape.item is not None:
         return _decode_items(shape, data, where)
+    if shape.mapping is not None:
+        return {key: _decode_value(shape.mapping, item, f"{where}.{key}")
+                for key, item in data.items()}
     if shape.record:
         return decode(base, data, where)
     if shape.custom:
@@ -310,7 +329,7 @@ def _value_schema(value: _Value, defs: dict[str, Any]) -> dict[str, Any]:
     schema = _base_schema(value, defs)
     if not value.nullable:
         return schema
-    if schema.get("type") in ("string", "integer", "boolean"):
+    if schema.get("type") in ("string", "integer", "number", "boolean"):
         return {**schema, "type": [schema["type"], "null"]}
     return {"oneOf": [{"type": "null"}, schema]}
 
@@ -330,6 +349,10 @@ def _base_schema(value: _Value, defs: dict[str, Any]) -> dict[str, Any]:
         return {**schema, "minItems": shape.length, "maxItems": shape.length}
     if shape.record:
         return record_schema(base, defs)
+    if shape.json_type is object:
+        return {}
+    if shape.mapping is not None:
+        return {"type": "object", "additionalProperties": _value_schema(shape.mapping, defs)}
     if shape.typed_dict:
         hints = typing.get_type_hints(base, include_extras=True)
         required = [key for key in hints if key in base.__required_keys__]
@@ -339,5 +362,5 @@ def _base_schema(value: _Value, defs: dict[str, Any]) -> dict[str, Any]:
     return {"type": _SCHEMA_TYPES[shape.json_type], **keywords}
 
 
-_SCHEMA_TYPES = {str: "string", int: "integer", bool: "boolean"}
+_SCHEMA_TYPES = {str: "string", int: "integer", float: "number", bool: "boolean"}
 

@@ -24,32 +24,47 @@ REGENERATE = "python -m manualplan.plan.schema"
 
 def schema_text() -> str:
     """The schema file's text as the model generates it."""
-    return json.dumps(plan_schema(), indent=2, ensure_ascii=False) + "\n"
+    return published_text(plan_schema())
+
+
+def published_text(schema: dict) -> str:
+    """A generated schema as its committed file holds it."""
+    return json.dumps(schema, indent=2, ensure_ascii=False) + "\n"
 
 
 def is_current(path: Path = SCHEMA_PATH) -> bool:
     """Whether the file at `path` holds the generated schema."""
+    return file_holds(path, schema_text())
+
+
+def file_holds(path: Path, text: str) -> bool:
+    """Whether the file at `path` exists and holds exactly `text`."""
     try:
-        return path.read_text(encoding="utf-8") == schema_text()
+        return path.read_text(encoding="utf-8") == text
     except FileNotFoundError:
         return False
 
 
 def main(argv: list[str] | None = None) -> int:
     """Rewrite the schema file, or with --check only say whether it is current."""
-    parser = argparse.ArgumentParser(prog=REGENERATE,
-                                     description="Republish plan.schema.json from plan/model.py.")
+    return publish(argv, SCHEMA_PATH, schema_text(), REGENERATE, "manualplan/plan/model.py")
+
+
+def publish(argv: list[str] | None, path: Path, text: str, regenerate: str, source: str) -> int:
+    """The republishing command of a generated schema file (the plan's, the report's):
+    write `text` to `path`, or with --check exit 1 (naming `regenerate`) if it differs."""
+    parser = argparse.ArgumentParser(prog=regenerate,
+                                     description=f"Republish {path.name} from {source}.")
     parser.add_argument("--check", action="store_true",
                         help="don't write; exit 1 if the file differs from the generated schema")
     args = parser.parse_args(argv)
     if args.check:
-        if is_current(SCHEMA_PATH):
+        if file_holds(path, text):
             return 0
-        print(f"{SCHEMA_PATH}: out of date with manualplan/plan/model.py; run `{REGENERATE}`",
-              file=sys.stderr)
+        print(f"{path}: out of date with {source}; run `{regenerate}`", file=sys.stderr)
         return 1
-    SCHEMA_PATH.write_text(schema_text(), encoding="utf-8")
-    print(f"wrote {SCHEMA_PATH}")
+    path.write_text(text, encoding="utf-8")
+    print(f"wrote {path}")
     return 0
 
 

@@ -4,23 +4,31 @@ it measured.
 
 A step whose kind no primitive carries out, or whose object the robot cannot act on here (a
 fixed appliance to "place", water to "fill"), is skipped with the reason, never reported
-done. The first failed step (no IK solution, or a check that did not pass) ends the run; the
-steps after it are reported as not run.
+done; one whose effect already holds says so ("already open"). The first failed step (no IK
+solution, or a check that did not pass) ends the run; the steps after it are not run.
+
+Effects must last: what each step's effect should keep true (`Primitive.lasting`) is checked
+again after every later step and at the end of the plan. A later step acting on the same
+element supersedes it; anything else that breaks it undid the step ("undone by step 4.1"),
+and the run is then not ok. The report ends with the state of every element a step acted on.
 
 The executor owns the loop, the gripper's bookkeeping between steps, the return to the
-ready posture after a step, and the report; a primitive only carries out its step and
-returns its `Effect`.
+ready posture after a step, the world's causal links (`Mechanisms`), and the report; a
+primitive only carries out its step and returns its `Effect`. Motions call the station's
+observers every sample period, where monitors of a whole run hook in.
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 from manualplan.plan.model import Plan, Step
 from manualplan.sim.ik import IkSolver
-from manualplan.sim.motion import MotionContext, back_to_ready
+from manualplan.sim.lasting import JointPast, Lasting, Verdict, element_state
+from manualplan.sim.mechanisms import Mechanisms
+from manualplan.sim.motion import MotionContext, MotionError, back_to_ready
 from manualplan.sim.primitives import (
     Effect,
     Gripper,
@@ -30,8 +38,9 @@ from manualplan.sim.primitives import (
     Task,
 )
 from manualplan.sim.primitives.registry import registry
-from manualplan.sim.report import Report, Status, StepReport
+from manualplan.sim.report import LastingReport, Report, Status, StepReport
 from manualplan.sim.scene import Station, StationConfig
+from manualplan.sim.transit import CollisionChecks
 from manualplan.sim.world import UnknownLocationError, UnknownObjectError, World
 
 
@@ -51,6 +60,41 @@ def check_plan(world: World, plan: Plan, skip_unknown: bool = False) -> None:
             world.resolve_location(step.location)
 
 
+END_SETTLE = 0.5    # s the world is left alone at the end before the last check
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """A step as carried out: its report (as `on_step` sees it), the elements it acted on
+    (its own and any a causal link moved), and what its effect should keep holding."""
+
+    report: StepReport
+    acted_on: tuple[str, ...] = ()
+    lasting: tuple[Lasting, ...] = ()
+
+
+@dataclass
+class Kept:
+    """A lasting condition of step `step_id` and its last check."""
+
+    step_id: str
+    condition: Lasting
+    verdict: Verdict
+    broken_by: str | None = None
+    superseded_by: str | None = None
+
+    @property
+    def active(self) -> bool:
+        """Whether it is still checked (neither broken nor superseded)."""
+        return self.broken_by is None and self.superseded_by is None
+
+    def report(self) -> LastingReport:
+        """The condition as the step's report gives it."""
+        v = self.verdict
+        return LastingReport(self.condition.describe(), v.holds, v.text, v.measured,
+                             self.broken_by, self.superseded_by)
+
+
 class Executor:
     """Runs plans in one world; the station is built once and keeps its state across steps."""
 
@@ -62,43 +106,132 @@ class Executor:
         self.skip_unknown = skip_unknown
         self.station = Station(world.directives_yaml(), config, packages=dict(world.packages))
         self.live = LiveWorld(world, self.station)
-        self.motion = MotionContext(self.station, IkSolver(self.station))
+        self.motion = MotionContext(self.station, IkSolver(self.station),
+                                    CollisionChecks(self.station))
+        self.mechanisms = Mechanisms(world, self.station)
         self.gripper = Gripper()
         self.station.settle(0.2)   # let free objects come to rest on their supports
 
     def run(self, plan: Plan, on_step: Callable[[StepReport], None] | None = None) -> Report:
         """Carry out the plan's steps in order (after checking its names, see `check_plan`);
-        `on_step` sees each step's report as it is made."""
+        `on_step` sees each step's report as it is made. After every step the effects of
+        the earlier ones are checked again, and once more at the end of the plan."""
         check_plan(self.world, plan, self.skip_unknown)
-        reports: list[StepReport] = []
+        outcomes: list[Outcome] = []
+        kept: list[Kept] = []
         failed = False
         for step in plan.steps:
             if failed:
-                report = self._report(step, Status.NOT_RUN, "an earlier step failed")
+                outcome = Outcome(self._report(step, Status.NOT_RUN, "an earlier step failed"))
             else:
-                report = self.run_step(step)
-                failed = report.status is Status.FAILED
-            reports.append(report)
+                outcome = self.carry_out(step)
+                failed = outcome.report.status is Status.FAILED
+                self._recheck(kept, outcome)
+            outcomes.append(outcome)
             if on_step is not None:
-                on_step(report)
-        cfg = self.station.config
-        return Report(plan=plan.source, world=str(self.world.path), steps=tuple(reports),
-                      settings={"time_step": cfg.time_step, "contact_model": cfg.contact_model},
-                      ik_times=tuple(self.motion.ik_times))
+                on_step(outcome.report)
+        return self.finish(plan, outcomes, kept)
 
-    def run_step(self, step: Step) -> StepReport:
-        """Carry out one step: done or failed with its measured effect, or skipped."""
+    def finish(self, plan: Plan, outcomes: list[Outcome], kept: list[Kept]) -> Report:
+        """The report of the steps carried out so far: leave the world alone for a moment,
+        check every effect that should still hold once more ("end"), and read the final
+        state of every element a step acted on."""
+        if any(k.active for k in kept):
+            self.station.settle(END_SETTLE)
+            for k in kept:
+                if k.active:
+                    k.verdict = k.condition.check(self.live)
+                    k.broken_by = None if k.verdict.holds else "end"
+        steps = tuple(self._with_lasting(o.report, [k for k in kept if k.step_id == o.report.id])
+                      for o in outcomes)
+        touched = dict.fromkeys(name for o in outcomes for name in o.acted_on)
+        final = tuple(element_state(self.live, self.world.element(name)) for name in touched)
+        cfg = self.station.config
+        return Report.of(plan.source, str(self.world.path), steps,
+                         {"time_step": cfg.time_step, "contact_model": cfg.contact_model},
+                         tuple(self.motion.ik_times), final)
+
+    def _recheck(self, kept: list[Kept], outcome: Outcome) -> None:
+        """After a step: its element's earlier conditions are superseded, its own are added,
+        and every condition still active is checked on the world as it is now."""
+        step_id = outcome.report.id
+        for k in kept:
+            if k.active and k.condition.element in outcome.acted_on:
+                k.superseded_by = step_id
+        kept += [Kept(step_id, c, c.check(self.live)) for c in outcome.lasting]
+        for k in kept:
+            if k.active:
+                k.verdict = k.condition.check(self.live)
+                if not k.verdict.holds:
+                    k.broken_by = step_id
+
+    @staticmethod
+    def _with_lasting(report: StepReport, kept: list[Kept]) -> StepReport:
+        """The step's report with its lasting conditions, and undone if one broke."""
+        broken = next((k for k in kept if k.broken_by is not None), None)
+        lasting = tuple(k.report() for k in kept)
+        if broken is None:
+            return replace(report, lasting=lasting)
+        by = broken.broken_by
+        when = ("at the end of the plan" if by == "end" else
+                "by its own retreat" if by == report.id else f"by step {by}")
+        return replace(report, status=Status.UNDONE, lasting=lasting, undone_by=by,
+                       reason=f"undone {when}: {broken.verdict.text}")
+
+    def carry_out(self, step: Step) -> Outcome:
+        """Carry out one step: done, already done, or failed with its measured effect, or
+        skipped; with the elements it acted on and what its effect should keep holding."""
         sim_start, wall_start = self.station.time, time.perf_counter()
         try:
             primitive, task = self.prepare(step)
             effect = primitive.run(task)
         except StepSkipped as e:
-            return self._report(step, Status.SKIPPED, str(e))
-        if effect.ok and self.gripper.holding is None:
-            back_to_ready(self.motion)
-        status = Status.DONE if effect.ok else Status.FAILED
-        return self._report(step, status, effect.message, effect,
-                            self.station.time - sim_start, time.perf_counter() - wall_start)
+            return Outcome(self._report(step, Status.SKIPPED, str(e)))
+        lasting = primitive.lasting(task, effect) if effect.ok else ()
+        if effect.ok and not effect.already and self.gripper.holding is None:
+            try:
+                back_to_ready(self.motion)
+            except MotionError as e:
+                effect = replace(effect, ok=False, message=f"{effect.message}; then {e}",
+                                 measured={**effect.measured, "way_back": e.measured})
+        self.mechanisms.settle()
+        effect, caused = self._caused(effect, sim_start)
+        lasting = lasting + caused if effect.ok else ()
+        status = (Status.FAILED if not effect.ok else
+                  Status.ALREADY if effect.already else Status.DONE)
+        acted_on = (task.element.name, *(c.element for c in caused))
+        return Outcome(self._report(step, status, effect.message, effect,
+                                    self.station.time - sim_start,
+                                    time.perf_counter() - wall_start), acted_on, lasting)
+
+    def _caused(self, effect: Effect, since: float) -> tuple[Effect, tuple[Lasting, ...]]:
+        """The effect with what the world's causal links did during the step (a cover its
+        button released), and the conditions those leave; failed if a part did not move."""
+        fired = self.mechanisms.fired_since(since)
+        if not fired:
+            return effect, ()
+        caused, conditions, said = {}, [], []
+        ok = effect.ok
+        for f in fired:
+            target = self.world.element(f.cause.target)
+            part = target.hinge or target.lift
+            raising = f.cause.raising
+            word = {"opens": "open", "closes": "closed", "raises": "up", "lowers": "down"}[
+                f.cause.action]
+            condition = JointPast(target.name, part.joint, raising, part.threshold(raising), word)
+            verdict = condition.check(self.live)
+            caused[target.name] = {"by_itself": f.cause.action, "start": round(f.start, 4),
+                                   "final": verdict.measured["position"],
+                                   "threshold": part.threshold(raising)}
+            conditions.append(condition)
+            ok &= verdict.holds
+            said.append(f"the {target.name} {f.cause.action} by itself "
+                        f"({f.start:.2f} → {verdict.measured['position']:.2f})" if verdict.holds
+                        else f"but the {target.name} did not end {word} "
+                             f"({verdict.measured['position']:.2f})")
+        message = "; ".join([effect.message, *said])
+        return replace(effect, ok=ok, measured={**effect.measured, "caused": caused},
+                       message=message), tuple(conditions)
 
     def prepare(self, step: Step) -> tuple[Primitive, Task]:
         """The primitive for the step and the task it gets; StepSkipped (with the reason)
@@ -134,10 +267,11 @@ class Executor:
         step's skip."""
         return StepSkipped(str(error)) if self.skip_unknown else error
 
-    def _report(self, step: Step, status: Status, reason: str, effect: Effect | None = None,
+    @staticmethod
+    def _report(step: Step, status: Status, reason: str, effect: Effect | None = None,
                 sim_time: float = 0.0, wall_time: float = 0.0) -> StepReport:
         obj = step.object.name if step.object else ""
         if step.location is not None:
             obj += f" {step.location.relation} {step.location.object.name}"
-        return StepReport(step.id, step.action, step.kind.value, obj.strip(), status, reason,
-                          effect, sim_time, wall_time, step.implied)
+        return StepReport(step.id, step.action, step.kind.value, obj.strip(), step.implied,
+                          status, reason, effect, round(sim_time, 3), round(wall_time, 3))

@@ -1,9 +1,12 @@
 """Keyframes → joint trajectory → simulation.
 
 A primitive describes its motion as gripper keyframes (tool poses plus a gripper command).
-All keyframes are solved by IK first, each seeded by the previous one, so an unreachable
-pose fails before the robot moves; the joint keyframes are then joined by a shape-preserving
-cubic (no overshoot, zero end velocities) and played on the station.
+All keyframes are solved by IK first, each seeded by the previous one, and every segment
+between them is collision-checked (`manualplan.sim.transit`, with what the gripper holds),
+so an unreachable pose or a colliding segment fails before the robot moves; the stance move
+to a primitive's first keyframe is a transit, routed around the world when the straight way
+collides. The joint keyframes are then joined by a shape-preserving cubic (no overshoot,
+zero end velocities) and played on the station.
 """
 
 from __future__ import annotations
@@ -14,7 +17,8 @@ from typing import Callable
 import numpy as np
 
 from manualplan.sim.ik import IkSolver, PoseTarget
-from manualplan.sim.scene import GRIPPER_JOINT, TORSO_JOINT, Station
+from manualplan.sim.scene import GRIPPER_JOINT, IK_JOINTS, TORSO_JOINT, Station
+from manualplan.sim.transit import CollisionChecks
 
 JOINT_SPEED = 0.8        # rad/s (or m/s) the slowest-allowed joint moves between keyframes
 BASE_SPEED = 0.3         # m/s
@@ -22,8 +26,6 @@ CAREFUL_SPEED = 0.5      # share of the speeds while carrying an object
 TORSO_SPEED = 0.05       # m/s: the torso lift is heavy and slow to track
 MIN_SEGMENT = 0.4        # s
 STRAIGHT_STEP = 0.03     # m between IK waypoints of a straight tool move
-CLEAR_BACK = 0.10        # m the tool draws back towards the base before going home
-CLEAR_DOWN = 0.05        # m, and down
 
 
 @dataclass(frozen=True)
@@ -55,10 +57,12 @@ class MotionError(Exception):
 
 @dataclass
 class MotionContext:
-    """What a primitive needs: the station and an IK solver sharing its plant."""
+    """What a primitive needs: the station, an IK solver and the collision checks sharing
+    its plant."""
 
     station: Station
     ik: IkSolver
+    checks: CollisionChecks
     ik_times: list[float] = field(default_factory=list)
 
 
@@ -71,6 +75,9 @@ class Knot:
     min_duration: float
     speed_scale: float = 1.0
     converge: bool = False         # wait here until the robot has caught up (after a stance move)
+    name: str = ""                 # the keyframe it comes from, for messages
+    transit: bool = False          # a move between places: routed around the world, touches nothing
+    exempt: tuple = ()             # bodies the segment to it may touch (a contact motion)
 
 
 def solve_keyframes(ctx: MotionContext, keyframes: list[Keyframe]) -> list[Knot]:
@@ -103,8 +110,37 @@ def solve_keyframes(ctx: MotionContext, keyframes: list[Keyframe]) -> list[Knot]
             duration = None if frame.duration is None else frame.duration * share
             knots.append(Knot(posture, duration, MIN_SEGMENT * share,
                               CAREFUL_SPEED if frame.careful else 1.0,
-                              converge=frame.move_base and k == len(solved or [None]) - 1))
-    return knots
+                              converge=frame.move_base and k == len(solved or [None]) - 1,
+                              name=frame.name, transit=frame.move_base,
+                              exempt=tuple(frame.touching)))
+    return checked(ctx, station.commanded_positions(), knots)
+
+
+def checked(ctx: MotionContext, start: np.ndarray, knots: list[Knot]) -> list[Knot]:
+    """The knots with every segment that moves the arm or base checked for collisions: a
+    transit routed around the world (postures inserted), a contact segment touching only its
+    keyframe's bodies; MotionError when a segment cannot be made free."""
+    tracked = [k for k, j in enumerate(ctx.station.actuated_joints) if j.name() in IK_JOINTS]
+    out: list[Knot] = []
+    previous = start
+    for knot in knots:
+        if np.abs(knot.posture - previous)[tracked].max() < 1e-6:
+            out.append(knot)            # the fingers alone: closing on a handle is meant
+        elif knot.transit:
+            path, hit = ctx.checks.route(previous, knot.posture)
+            if not path:
+                raise MotionError(knot.name, f"no collision-free way there ({hit})",
+                                  {"collision": str(hit)})
+            out += [Knot(p, None, MIN_SEGMENT, knot.speed_scale, name=f"{knot.name} (via)")
+                    for p in path[:-1]]
+            out.append(knot)
+        else:
+            hit = ctx.checks.collision(previous, knot.posture, knot.exempt)
+            if hit is not None:
+                raise MotionError(knot.name, f"{hit} on the way", {"collision": str(hit)})
+            out.append(knot)
+        previous = knot.posture
+    return out
 
 
 def _checked(ctx: MotionContext, frame: Keyframe, target: PoseTarget, result) -> np.ndarray:
@@ -214,26 +250,14 @@ def play_knots(ctx: MotionContext, knots: list[Knot],
 
 
 def back_to_ready(ctx: MotionContext, monitor: Callable[[Station], None] | None = None) -> float:
-    """Draw the tool back towards the base and down, then bring base, torso and arm to the
-    start posture (the gripper as it is). Every step then starts as in a fresh world: a
-    torso raising with the hand still under a raised facing would push the facing up, and a
-    torso left raised reaches low parts over the appliance. Returns the motion's duration."""
+    """Bring base, torso and arm back to the start posture (the gripper as it is), by a
+    collision-checked transit from where the primitive's own retreat left the arm. Every
+    step then starts as in a fresh world: a torso left raised reaches low parts over the
+    appliance. Returns the motion's duration; MotionError when no way back is free."""
     station = ctx.station
-    tool = station.tool_pose()
-    base = station.body_pose(station.plant.GetBodyByName("base_link", station.robot))
-    back = base.translation() - tool.translation()
-    back[2] = 0.0
-    total = 0.0
-    if np.linalg.norm(back) > 1e-6:
-        p = tool.translation() + CLEAR_BACK * back / np.linalg.norm(back) \
-            - np.array([0.0, 0.0, CLEAR_DOWN])
-        target = PoseTarget(tuple(p), approach=tuple(tool.rotation().matrix()[:, 0]),
-                            approach_tolerance=0.6, position_tolerance=0.02)
-        try:
-            total += run_keyframes(ctx, [Keyframe("clear of the appliance", target)], monitor)
-        except MotionError:
-            pass    # hemmed in: go home from here
     home = station.home_actuated_positions()
     gripper = station.actuated_index(GRIPPER_JOINT)
     home[gripper] = station.commanded_positions()[gripper]
-    return total + play_knots(ctx, [Knot(home, None, MIN_SEGMENT, converge=True)], monitor)
+    knot = Knot(home, None, MIN_SEGMENT, converge=True, name="back to the ready posture",
+                transit=True)
+    return play_knots(ctx, checked(ctx, station.commanded_positions(), [knot]), monitor)

@@ -1,108 +1,148 @@
-"""What a simulated run achieved, step by step: a text table for people, JSON for tools."""
+"""What a simulated run achieved, step by step: a text table for people, JSON for tools.
+
+The JSON form is the published contract `manualplan.sim-report/2`; like the plan's, it is
+generated from the dataclasses below by `manualplan.plan.jsonform` (writer and schema), and
+`manualplan/sim/report.schema.json` is republished with `python -m manualplan.sim.report`
+(tests/sim/test_sim_report.py fails until it is current).
+"""
 
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+import statistics
+import sys
+from dataclasses import dataclass
 from enum import Enum
+from pathlib import Path
 from typing import Any
 
+from manualplan.plan.jsonform import defs_schema, encode, record_schema, written_when_set
+from manualplan.sim.lasting import ElementState
 from manualplan.sim.primitives import Effect
 
-REPORT_SCHEMA = "manualplan.sim-report/1"
+REPORT_SCHEMA = "manualplan.sim-report/2"
+SCHEMA_PATH = Path(__file__).with_name("report.schema.json")
+REGENERATE = "python -m manualplan.sim.report"
 
 
 class Status(str, Enum):
     """What became of a step."""
 
     DONE = "done"
+    ALREADY = "already"      # its effect held before it: nothing to do ("already open")
+    UNDONE = "undone"        # done, but a later step (or its own retreat) undid its effect
     FAILED = "failed"
     SKIPPED = "skipped"
     NOT_RUN = "not run"      # after a failed step the run stops
 
 
 @dataclass(frozen=True)
-class StepReport:
-    """One step's outcome: which step, what happened and why, the measured effect, and the
-    simulated and wall-clock seconds it took."""
+class LastingReport:
+    """One condition a step's effect should keep (`condition`), as last checked: whether it
+    held, what was read, and the step after which it no longer held (`broken_by`, "end" for
+    the end-of-plan check) or the later step that acted on the element (`superseded_by`)."""
 
-    step_id: str
+    condition: str
+    holds: bool
+    found: str
+    measured: dict[str, Any]
+    broken_by: str | None = written_when_set()
+    superseded_by: str | None = written_when_set()
+
+
+@dataclass(frozen=True)
+class StepReport:
+    """One step's outcome: which step, what happened and why, the measured effect, the
+    simulated and wall-clock seconds it took, and what its effect was to keep holding."""
+
+    id: str
     action: str
     kind: str
     object: str
+    implied: bool
     status: Status
-    reason: str = ""                 # why skipped / failed, or what was done
+    reason: str                      # why skipped / failed, or what was done
     effect: Effect | None = None
     sim_time: float = 0.0            # s simulated for this step
     wall_time: float = 0.0           # s of wall clock
-    implied: bool = False
+    lasting: tuple[LastingReport, ...] = ()
+    undone_by: str | None = written_when_set()   # a step id, or "end"
 
-    def to_json(self) -> dict[str, Any]:
-        """The step as the report's JSON carries it."""
-        return {"id": self.step_id, "action": self.action, "kind": self.kind,
-                "object": self.object, "implied": self.implied, "status": self.status.value,
-                "reason": self.reason, "effect": self.effect.to_json() if self.effect else None,
-                "sim_time": round(self.sim_time, 3), "wall_time": round(self.wall_time, 3)}
+
+@dataclass(frozen=True)
+class IkSummary:
+    """How many IK solves the run made and how long they took (ms)."""
+
+    poses: int
+    mean_ms: float | None
+    p90_ms: float | None
+
+    @classmethod
+    def of(cls, times: tuple[float, ...]) -> IkSummary:
+        """The summary of solve times in seconds."""
+        if not times:
+            return cls(0, None, None)
+        ordered = sorted(times)
+        return cls(len(times), round(1000 * statistics.mean(times), 2),
+                   round(1000 * ordered[int(0.9 * (len(ordered) - 1))], 2))
 
 
 @dataclass(frozen=True)
 class Report:
-    """A whole run: the plan and world, every step's report, the simulator's settings and
-    the IK solve times."""
+    """A whole run: the plan and world, whether it achieved the plan (`ok`), every step's
+    report, the simulator's settings, the IK solve times, and where every element a step
+    touched ended. Made with `Report.of`, which works out the totals."""
 
     plan: str
     world: str
+    ok: bool                         # no step failed and no effect was undone
+    counts: dict[str, int]
+    settings: dict[str, Any]
+    sim_time: float
+    wall_time: float
+    real_time_factor: float | None
+    ik: IkSummary
     steps: tuple[StepReport, ...]
-    settings: dict[str, Any] = field(default_factory=dict)
-    ik_times: tuple[float, ...] = ()
+    final_state: tuple[ElementState, ...] = ()
 
-    @property
-    def ok(self) -> bool:
-        """Whether no step failed (skipped steps do not count against a run)."""
-        return not any(s.status is Status.FAILED for s in self.steps)
+    @classmethod
+    def of(cls, plan: str, world: str, steps: tuple[StepReport, ...],
+           settings: dict[str, Any] | None = None, ik_times: tuple[float, ...] = (),
+           final_state: tuple[ElementState, ...] = ()) -> Report:
+        """The report of these steps, with its totals."""
+        sim_time = sum(s.sim_time for s in steps)
+        wall_time = sum(s.wall_time for s in steps)
+        bad = (Status.FAILED, Status.UNDONE)
+        return cls(plan, world, not any(s.status in bad for s in steps),
+                   {status.value: sum(s.status is status for s in steps) for status in Status},
+                   dict(settings or {}), round(sim_time, 3), round(wall_time, 3),
+                   round(sim_time / wall_time, 3) if wall_time else None, IkSummary.of(ik_times),
+                   tuple(steps), tuple(final_state))
 
     @property
     def failed_step(self) -> StepReport | None:
         """The step that failed and ended the run, if one did."""
         return next((s for s in self.steps if s.status is Status.FAILED), None)
 
-    @property
-    def sim_time(self) -> float:
-        """Simulated seconds over all steps."""
-        return sum(s.sim_time for s in self.steps)
-
-    @property
-    def wall_time(self) -> float:
-        """Wall-clock seconds over all steps."""
-        return sum(s.wall_time for s in self.steps)
-
-    def counts(self) -> dict[str, int]:
-        """How many steps ended in each status."""
-        return {status.value: sum(s.status is status for s in self.steps) for status in Status}
-
     def to_json(self) -> dict[str, Any]:
-        """The report as JSON data (schema `manualplan.sim-report/1`)."""
-        return {"schema": REPORT_SCHEMA, "plan": self.plan, "world": self.world,
-                "ok": self.ok, "counts": self.counts(), "settings": dict(self.settings),
-                "sim_time": round(self.sim_time, 3), "wall_time": round(self.wall_time, 3),
-                "real_time_factor": round(self.sim_time / self.wall_time, 3)
-                if self.wall_time else None,
-                "ik": {"poses": len(self.ik_times),
-                       "mean_ms": round(1000 * sum(self.ik_times) / len(self.ik_times), 2)
-                       if self.ik_times else None},
-                "steps": [s.to_json() for s in self.steps]}
+        """The report as JSON data (schema `manualplan.sim-report/2`)."""
+        return {"schema": REPORT_SCHEMA, **encode(self)}
 
     def to_json_text(self) -> str:
-        """The JSON report as indented text (schema `manualplan.sim-report/1`)."""
+        """The JSON report as indented text."""
         return json.dumps(self.to_json(), indent=2, ensure_ascii=False)
 
     def to_table(self) -> str:
-        """The report as a text table for people, with the failed step's numbers."""
+        """The report as a text table for people: the steps, the failed step's numbers,
+        what a later step undid, and where the touched elements ended."""
         rows = [("step", "action", "object", "status", "sim s", "wall s", "effect / reason")]
         for s in self.steps:
             action = s.action + (" (implied)" if s.implied else "")
             text = s.effect.message if s.effect and s.effect.message else s.reason
-            rows.append((s.step_id, action, s.object, s.status.value,
+            status = s.status.value
+            if s.status is Status.UNDONE:
+                status = f"undone by {s.undone_by}" if s.undone_by != "end" else "undone at end"
+            rows.append((s.id, action, s.object, status,
                          f"{s.sim_time:.2f}", f"{s.wall_time:.2f}", text))
         widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]) - 1)]
         lines = ["  ".join(cell.ljust(w) for cell, w in zip(row[:-1], widths)) + "  " + row[-1]
@@ -110,11 +150,50 @@ class Report:
         lines.insert(1, "  ".join("-" * w for w in widths) + "  " + "-" * 15)
         failed = self.failed_step
         if failed is not None and failed.effect is not None:
-            lines.append(f"\nstep {failed.step_id} failed: {failed.effect.message}")
+            lines.append(f"\nstep {failed.id} failed: {failed.effect.message}")
             for key, value in failed.effect.measured.items():
                 lines.append(f"    {key}: {value}")
-        counts = ", ".join(f"{n} {k}" for k, n in self.counts().items() if n)
-        rtf = f", real-time factor {self.sim_time / self.wall_time:.2f}" if self.wall_time else ""
+        for s in self.steps:
+            for held in s.lasting:
+                if held.broken_by is not None:
+                    when = "at the end" if held.broken_by == "end" else f"by step {held.broken_by}"
+                    lines.append(f"\nstep {s.id} undone {when}: {held.condition}, but {held.found}")
+        if self.final_state:
+            lines.append("\nfinal state:")
+            lines += [f"    {e.element}: {e.state}" for e in self.final_state]
+        counts = ", ".join(f"{n} {k}" for k, n in self.counts.items() if n)
+        rtf = f", real-time factor {self.real_time_factor:.2f}" if self.real_time_factor else ""
         lines.append(f"\n{self.world}: {counts}; simulated {self.sim_time:.1f} s in "
                      f"{self.wall_time:.1f} s{rtf}")
         return "\n".join(lines)
+
+
+# The types the schema names in its $defs.
+SCHEMA_DEFS = {"effect": Effect, "status": Status}
+
+
+def report_schema() -> dict[str, Any]:
+    """The JSON schema of `Report.to_json()`: what report.schema.json publishes."""
+    body = record_schema(Report, SCHEMA_DEFS)
+    return {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "$id": REPORT_SCHEMA,
+        "title": "manualplan simulation report",
+        "description": "The report `manualplan simulate --format json` writes.",
+        **body,
+        "required": ["schema", *body["required"]],
+        "properties": {"schema": {"const": REPORT_SCHEMA}, **body["properties"]},
+        "$defs": defs_schema(SCHEMA_DEFS),
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Rewrite report.schema.json, or with --check only say whether it is current."""
+    from manualplan.plan.schema import publish, published_text
+
+    return publish(argv, SCHEMA_PATH, published_text(report_schema()), REGENERATE,
+                   "manualplan/sim/report.py")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

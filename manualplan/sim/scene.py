@@ -8,6 +8,7 @@ primitives hand it joint trajectories (data) and read back joint positions and p
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -21,6 +22,13 @@ TOOL_FRAME = "r_gripper_tool_frame"
 GRIPPER_JOINT = "r_gripper_l_finger_joint"
 GRIPPER_OPEN = 0.5     # rad of r_gripper_l_finger_joint; its upper limit is 0.548
 GRIPPER_CLOSED = 0.0
+# N·m at r_gripper_l_finger_joint: a closed grip squeezes a 64 mm cup with about 80 N per
+# finger (the PR2 gripper's rated continuous force; a pick reports it as grip_force_n),
+# where the unlimited PD squeezed with 94 N.
+GRIPPER_EFFORT_LIMIT = 13.8
+FLOOR_FRICTION = 0.8
+FLOOR_SIZE, FLOOR_THICKNESS = 8.0, 0.1     # m
+SAMPLE_PERIOD = 0.02   # s between the checks and observers a motion calls
 
 BASE_JOINTS = ("x", "y", "theta")
 TORSO_JOINT = "torso_lift_joint"
@@ -127,8 +135,69 @@ def add_pr2(plant, parser, drake_models: Path | None):
     return robot
 
 
+@dataclass(frozen=True)
+class JointDrive:
+    """A constant generalized force on one joint of the world (a released cover's spring
+    pushing it towards its stop): `effort` N·m (or N) along the joint's velocity `velocity`."""
+
+    velocity: int          # the joint's index in the plant's v
+    effort: float
+
+
+def add_joint_forces(builder, plant, robot):
+    """Wire the plant's applied generalized forces: gravity compensation for the robot's
+    joints (the PR2's arms and torso are counterbalanced by springs; its motors do not hold
+    their weight) plus the world's drives, a constant source the station sets. Returns the
+    drives' source. All Drake systems: nothing runs in Python per time step."""
+    from pydrake.systems.controllers import InverseDynamics
+    from pydrake.systems.primitives import Adder, ConstantVectorSource, MatrixGain
+
+    nv = plant.num_velocities()
+    robot_dofs = np.zeros(nv)
+    for i in plant.GetJointIndices(robot):
+        joint = plant.get_joint(i)
+        robot_dofs[joint.velocity_start():joint.velocity_start() + joint.num_velocities()] = 1
+    gravity = builder.AddSystem(InverseDynamics(
+        plant, InverseDynamics.InverseDynamicsMode.kGravityCompensation))
+    only_robot = builder.AddSystem(MatrixGain(np.diag(robot_dofs)))
+    drives = builder.AddSystem(ConstantVectorSource(np.zeros(nv)))
+    total = builder.AddSystem(Adder(2, nv))
+    builder.Connect(plant.get_state_output_port(), gravity.get_input_port_estimated_state())
+    builder.Connect(gravity.get_output_port_generalized_force(), only_robot.get_input_port())
+    builder.Connect(only_robot.get_output_port(), total.get_input_port(0))
+    builder.Connect(drives.get_output_port(), total.get_input_port(1))
+    builder.Connect(total.get_output_port(), plant.get_applied_generalized_force_input_port())
+    gravity.set_name("gravity_compensation")
+    drives.set_name("world_drives")
+    return drives
+
+
+def add_floor(plant):
+    """A floor under every world: a slab whose top is z = 0, on the world body (something
+    dropped lands on it instead of falling forever). Returns its collision geometry id.
+    A box rather than a HalfSpace: Drake warns about rigid half spaces."""
+    from pydrake.geometry import AddRigidHydroelasticProperties, Box, ProximityProperties
+    from pydrake.math import RigidTransform
+    from pydrake.multibody.plant import CoulombFriction
+
+    props = ProximityProperties()
+    AddRigidHydroelasticProperties(props)
+    props.AddProperty("material", "coulomb_friction",
+                      CoulombFriction(FLOOR_FRICTION, FLOOR_FRICTION))
+    world = plant.world_body()
+    slab = RigidTransform([0.0, 0.0, -FLOOR_THICKNESS / 2])
+    shape = Box(FLOOR_SIZE, FLOOR_SIZE, FLOOR_THICKNESS)
+    floor = plant.RegisterCollisionGeometry(world, slab, shape, "floor", props)
+    plant.RegisterVisualGeometry(world, slab, shape, "floor", [0.85, 0.85, 0.82, 1.0])
+    return floor
+
+
 class Station:
-    """The built diagram with its simulator, plus the accessors primitives and checks use."""
+    """The built diagram with its simulator, plus the accessors primitives and checks use.
+
+    The diagram is a `RobotDiagram` (plant + scene graph), so the transit planner's
+    `SceneGraphCollisionChecker` checks motions against the very plant that simulates them.
+    """
 
     def __init__(self, world_directives: str | None = None, config: StationConfig | None = None,
                  packages: dict[str, Path] | None = None):
@@ -139,26 +208,24 @@ class Station:
             MeshcatVisualizerParams,
             Role,
         )
-        from pydrake.multibody.parsing import (
-            LoadModelDirectivesFromString,
-            Parser,
-            ProcessModelDirectives,
-        )
-        from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
+        from pydrake.multibody.parsing import LoadModelDirectivesFromString, ProcessModelDirectives
+        from pydrake.multibody.plant import ApplyMultibodyPlantConfig, MultibodyPlantConfig
         from pydrake.multibody.tree import JointActuatorIndex, PdControllerGains
+        from pydrake.planning import RobotDiagramBuilder
         from pydrake.systems.analysis import Simulator
-        from pydrake.systems.framework import DiagramBuilder
         from pydrake.systems.primitives import TrajectorySource
         from pydrake.trajectories import PiecewisePolynomial
 
         self.config = config = config or StationConfig()
         drake_models = resolve_drake_models(config.drake_models)
-        builder = DiagramBuilder()
-        plant_config = MultibodyPlantConfig(
+        robot_builder = RobotDiagramBuilder(time_step=config.time_step)
+        builder = robot_builder.builder()
+        self.plant = plant = robot_builder.plant()
+        self.scene_graph = scene_graph = robot_builder.scene_graph()
+        ApplyMultibodyPlantConfig(MultibodyPlantConfig(
             time_step=config.time_step, contact_model=config.contact_model,
-            discrete_contact_approximation=config.discrete_contact_approximation)
-        self.plant, self.scene_graph = plant, scene_graph = AddMultibodyPlant(plant_config, builder)
-        parser = Parser(plant)
+            discrete_contact_approximation=config.discrete_contact_approximation), plant)
+        parser = robot_builder.parser()
         configure_packages(parser, drake_models, packages)
         self.robot = robot = add_pr2(plant, parser, drake_models)
         if world_directives:
@@ -167,8 +234,7 @@ class Station:
                 ProcessModelDirectives(directives, plant, parser)
             except RuntimeError as e:
                 raise ManualplanError(f"could not load the world's models: {e}") from None
-        # Gravity off for the robot only: the PD loop then needs no feed-forward term.
-        plant.set_gravity_enabled(robot, False)
+        floor = add_floor(plant)
         # (GetJointActuatorIndices is empty before Finalize in Drake 1.51: walk all actuators.)
         for index in map(JointActuatorIndex, range(plant.num_actuators())):
             actuator = plant.get_mutable_joint_actuator(index)
@@ -176,6 +242,8 @@ class Station:
                 continue
             gains = config.gains[joint_group(actuator.joint().name())]
             actuator.set_controller_gains(PdControllerGains(p=gains.p, d=gains.d))
+            if actuator.joint().name() == GRIPPER_JOINT:
+                actuator.set_effort_limit(GRIPPER_EFFORT_LIMIT)
         plant.Finalize()
 
         self.actuated_joints = tuple(plant.get_joint_actuator(i).joint()
@@ -184,13 +252,20 @@ class Station:
         self.tool_frame = plant.GetFrameByName(TOOL_FRAME, robot)
         self.robot_bodies = tuple(plant.get_body(i) for i in plant.GetBodyIndices(robot))
 
-        # The PR2's own collision hulls overlap at rest: filter robot–robot pairs.
+        # The PR2's own collision hulls overlap at rest: filter robot–robot pairs. Its base
+        # stands on the floor through its planar joints: filter the base against the floor.
         robot_geometry = GeometrySet(
             [g for b in self.robot_bodies for g in plant.GetCollisionGeometriesForBody(b)])
         self.robot_geometry = robot_geometry
+        base = plant.GetBodiesWeldedTo(plant.GetBodyByName("base_link", robot))
+        base_geometry = GeometrySet(
+            [g for b in base for g in plant.GetCollisionGeometriesForBody(b)])
         scene_graph.collision_filter_manager().Apply(
-            CollisionFilterDeclaration().ExcludeWithin(robot_geometry))
+            CollisionFilterDeclaration().ExcludeWithin(robot_geometry)
+            .ExcludeBetween(base_geometry, GeometrySet(floor)))
 
+        self._drive_source = add_joint_forces(builder, plant, robot)
+        self.drives: dict[str, JointDrive] = {}
         q0 = self.home_actuated_positions()
         self.player = builder.AddSystem(TrajectorySource(
             PiecewisePolynomial(q0.reshape(-1, 1)), output_derivative_order=1))
@@ -203,7 +278,7 @@ class Station:
             self.visualizer = MeshcatVisualizer.AddToBuilder(
                 builder, scene_graph, self.meshcat,
                 MeshcatVisualizerParams(role=Role.kIllustration))
-        self.diagram = builder.Build()
+        self.diagram = robot_builder.Build()
         self.simulator = Simulator(self.diagram)
         self.context = self.simulator.get_mutable_context()
         self.plant_context = plant.GetMyMutableContextFromRoot(self.context)
@@ -211,6 +286,9 @@ class Station:
         for joint, value in zip(self.actuated_joints, q0):
             q[joint.position_start()] = value
         plant.SetPositions(self.plant_context, q)
+        # Called after every sample period of every motion (see `advance`): the executor's
+        # monitors (a world's mechanisms, progress, later prohibitions) hook in here.
+        self.observers: list[Callable[[Station], None]] = []
         self.hold()
         self.simulator.Initialize()
 
@@ -295,28 +373,42 @@ class Station:
         self.player_trajectory = trajectory
         self.player.UpdateTrajectory(trajectory)
 
-    def play(self, trajectory, sample_period: float = 0.02, monitor=None) -> None:
+    def set_drive(self, name: str, drive: JointDrive | None) -> None:
+        """Start (or with None, stop) the world drive called `name`."""
+        if drive is None:
+            self.drives.pop(name, None)
+        else:
+            self.drives[name] = drive
+        efforts = np.zeros(self.plant.num_velocities())
+        for d in self.drives.values():
+            efforts[d.velocity] += d.effort
+        source = self._drive_source.get_mutable_source_value(
+            self._drive_source.GetMyMutableContextFromRoot(self.context))
+        source.SetFromVector(efforts)
+
+    def advance(self, end: float, sample_period: float = SAMPLE_PERIOD, monitor=None) -> None:
+        """Simulate to time `end`, stopping every `sample_period` s to call `monitor(station)`
+        (the motion's own check) and then every observer."""
+        t = self.time
+        while t < end - 1e-9:
+            t = min(end, t + sample_period)
+            self.simulator.AdvanceTo(t)
+            if monitor is not None:
+                monitor(self)
+            for observe in self.observers:
+                observe(self)
+
+    def play(self, trajectory, sample_period: float = SAMPLE_PERIOD, monitor=None) -> None:
         """Simulate until the end of `trajectory` (times are absolute sim times), calling
         `monitor(station)` every `sample_period` seconds; then hold the final posture."""
         self._command(trajectory)
         end = trajectory.end_time()
-        t = self.time
-        while t < end - 1e-9:
-            t = min(end, t + sample_period)
-            self.simulator.AdvanceTo(t)
-            if monitor is not None:
-                monitor(self)
+        self.advance(end, sample_period, monitor)
         self.hold(trajectory.value(end).ravel())
 
-    def settle(self, duration: float, sample_period: float = 0.02, monitor=None) -> None:
+    def settle(self, duration: float, sample_period: float = SAMPLE_PERIOD, monitor=None) -> None:
         """Simulate `duration` seconds holding the current command."""
-        end = self.time + duration
-        t = self.time
-        while t < end - 1e-9:
-            t = min(end, t + sample_period)
-            self.simulator.AdvanceTo(t)
-            if monitor is not None:
-                monitor(self)
+        self.advance(self.time + duration, sample_period, monitor)
 
     def converge(self, tolerance: float = 0.003, timeout: float = 1.5, monitor=None) -> float:
         """Hold the command until base, torso and right arm are within `tolerance` (m or rad)
@@ -359,3 +451,25 @@ class Station:
         name = self.scoped_body_name(body)
         return any(name in pair and any(p.startswith("pr2::") for p in pair)
                    for pair in self.contact_bodies())
+
+    def robot_contact_force(self, body) -> float:
+        """The total magnitude (N) of the contact forces between robot bodies and `body`
+        now; half of it is the grip of two fingers squeezing it."""
+        results = self.plant.get_contact_results_output_port().Eval(self.plant_context)
+        robot = set(int(b.index()) for b in self.robot_bodies)
+        target = int(body.index())
+        total = 0.0
+        for i in range(results.num_point_pair_contacts()):
+            info = results.point_pair_contact_info(i)
+            pair = {int(info.bodyA_index()), int(info.bodyB_index())}
+            if target in pair and pair & robot:
+                total += float(np.linalg.norm(info.contact_force()))
+        inspector = self.scene_graph.model_inspector()
+        for i in range(results.num_hydroelastic_contacts()):
+            info = results.hydroelastic_contact_info(i)
+            surface = info.contact_surface()
+            pair = {int(self.plant.GetBodyFromFrameId(inspector.GetFrameId(g)).index())
+                    for g in (surface.id_M(), surface.id_N())}
+            if target in pair and pair & robot:
+                total += float(np.linalg.norm(info.F_Ac_W().translational()))
+        return total

@@ -18,6 +18,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from manualplan.plan.model import ActionKind, Step
+from manualplan.sim.lasting import Lasting
 from manualplan.sim.motion import MotionContext, MotionError
 from manualplan.sim.scene import Station
 from manualplan.sim.world import (
@@ -33,15 +34,13 @@ from manualplan.sim.world import (
 
 @dataclass(frozen=True)
 class Effect:
-    """The measured outcome of a primitive: `ok` only when the check passed."""
+    """The measured outcome of a primitive: `ok` only when the check passed; `already`
+    when the effect held before the step and the robot did nothing."""
 
     ok: bool
     measured: dict[str, Any] = field(default_factory=dict)
     message: str = ""
-
-    def to_json(self) -> dict[str, Any]:
-        """The effect as the report's JSON carries it."""
-        return {"ok": self.ok, "measured": dict(self.measured), "message": self.message}
+    already: bool = False
 
 
 class StepSkipped(Exception):
@@ -64,6 +63,9 @@ def attempt(run: Callable[[], Effect]) -> Effect:
 def rounded(value: float, digits: int = 4) -> float:
     """A measurement as the report shows it: a plain float, rounded."""
     return round(float(value), digits)
+
+
+SUPPORT_PROBE = 0.005   # m under a region's centre where its supporting surface is looked for
 
 
 @dataclass(frozen=True)
@@ -102,9 +104,39 @@ class LiveWorld:
         """The plant joint `ref` names."""
         return joint_of(self.station.plant, ref)
 
+    def joint_position(self, ref: Ref) -> float:
+        """The one-dof joint `ref` names: its position now (rad or m)."""
+        return float(self.joint(ref).GetOnePosition(self.station.plant_context))
+
     def region(self, region: Region) -> RegionInWorld:
         """`region` with its frame's pose now."""
         return RegionInWorld(region, self.station.frame_pose(self.frame(region.frame)))
+
+    def support_of(self, region: Region):
+        """The body an object set down in `region` rests on: the one whose collision
+        geometry is nearest a point just under the region's centre (the cavity floor, the
+        counter under a spout), never a free object or the robot."""
+        X_WF = self.station.frame_pose(self.frame(region.frame))
+        return self.support_under(X_WF.multiply(np.asarray(region.center, float)))
+
+    def support_under(self, p_W):
+        """The fixed body whose collision geometry is nearest a point just under `p_W`
+        (what an object standing there rests on); the world body if none is near."""
+        from pydrake.multibody.tree import BodyIndex
+
+        station = self.station
+        plant, inspector = station.plant, station.scene_graph.model_inspector()
+        below = np.asarray(p_W, float) - [0.0, 0.0, SUPPORT_PROBE]
+        query = station.scene_graph.get_query_output_port().Eval(
+            station.scene_graph.GetMyContextFromRoot(station.context))
+        candidates = []
+        for found in query.ComputeSignedDistanceToPoint(below, threshold=0.05):
+            body = plant.GetBodyFromFrameId(inspector.GetFrameId(found.id_G))
+            if body.model_instance() != station.robot and not body.is_floating_base_body():
+                candidates.append((found.distance, int(body.index())))
+        if not candidates:
+            return plant.world_body()
+        return plant.get_body(BodyIndex(min(candidates)[1]))
 
     def position(self, element: Element) -> np.ndarray:
         """Where the element's body (its origin) is in the world now."""
@@ -169,3 +201,9 @@ class Primitive(ABC):
     @abstractmethod
     def run(self, task: Task) -> Effect:
         """Carry out the step with physics and measure it (or raise StepSkipped)."""
+
+    def lasting(self, task: Task, effect: Effect) -> tuple[Lasting, ...]:
+        """What the step's (successful) effect should keep true after it, read right after
+        `run`: the executor checks these again after every later step and at the end.
+        None by default: a press is over when the key springs back."""
+        return ()

@@ -15,6 +15,7 @@ import numpy as np
 
 from manualplan.plan.model import ActionKind
 from manualplan.sim.ik import PoseTarget
+from manualplan.sim.lasting import JointPast, Lasting
 from manualplan.sim.motion import (
     Keyframe,
     MotionContext,
@@ -100,23 +101,21 @@ def past(position: float, raising: bool, threshold: float) -> bool:
     return position >= threshold if raising else position <= threshold
 
 
-def already_there(ctx: MotionContext, joint, raising: bool, threshold: float) -> Effect | None:
-    """A done Effect when the joint is already past the threshold (nothing to do), else None."""
+def already_there(ctx: MotionContext, joint, raising: bool, threshold: float,
+                  word: str) -> Effect | None:
+    """An `already` Effect when the joint is already past the threshold (nothing to do; the
+    message says it is already `word`, "open"), else None."""
     start = ctx.station.joint_position(joint.name(), joint.model_instance())
     if not past(start, raising, threshold):
         return None
     return Effect(True, {"start": rounded(start), "final": rounded(start),
                          "threshold": threshold},
-                  f"already {'up/open' if raising else 'down/closed'} "
-                  f"({start:.2f} vs threshold {threshold:.2f})")
+                  f"already {word} ({start:.2f}; {word} from {threshold:.2f})", already=True)
 
 
 def _articulate(ctx, joint, raising, threshold, contact: Contact) -> Effect:
     station = ctx.station
     read = lambda: station.joint_position(joint.name(), joint.model_instance())  # noqa: E731
-    nothing_to_do = already_there(ctx, joint, raising, threshold)
-    if nothing_to_do is not None:
-        return nothing_to_do
     start = read()
     extreme = [start]
 
@@ -213,15 +212,14 @@ class MoveJoint(Primitive):
     def run(self, task: Task) -> Effect:
         """Move the part's joint past its threshold by its handle or push point."""
         element, live = task.element, task.live
-        task.gripper.require_free(element)
-        raising = task.step.kind in (ActionKind.OPEN, ActionKind.LIFT)
-        part = element.hinge or element.lift
+        raising, part, word = self.goal(task)
         joint, threshold = live.joint(part.joint), part.threshold(raising)
+        nothing_to_do = already_there(task.motion, joint, raising, threshold, word)
+        if nothing_to_do is not None:
+            return nothing_to_do
+        task.gripper.require_free(element)
         way = contact_for(part, raising)
         if way is None:
-            nothing_to_do = already_there(task.motion, joint, raising, threshold)
-            if nothing_to_do is not None:
-                return nothing_to_do
             raise StepSkipped(f"the {element.name} has no handle in this world to "
                               f"{task.step.action} it by"
                               + ("" if raising else " and no push point"))
@@ -231,6 +229,19 @@ class MoveJoint(Primitive):
             contact = Contact("push", live.frame(way.frame), np.asarray(way.direction, float))
         return articulate(task.motion, joint, raising=raising, threshold=threshold,
                           contact=contact)
+
+    @staticmethod
+    def goal(task: Task) -> tuple[bool, Hinge | Lift, str]:
+        """(whether the step raises the part, the part, the state it leaves: "open")."""
+        raising = task.step.kind in (ActionKind.OPEN, ActionKind.LIFT)
+        element = task.element
+        words = ("open", "closed") if element.hinge else ("up", "down")
+        return raising, element.hinge or element.lift, words[0] if raising else words[1]
+
+    def lasting(self, task: Task, effect: Effect) -> tuple[Lasting, ...]:
+        """The part stays open (closed, up, down)."""
+        raising, part, word = self.goal(task)
+        return (JointPast(task.element.name, part.joint, raising, part.threshold(raising), word),)
 
 
 PRIMITIVES = (MoveJoint(),)

@@ -14,6 +14,7 @@ import numpy as np
 
 from manualplan.plan.model import ActionKind
 from manualplan.sim.ik import PoseTarget
+from manualplan.sim.lasting import HeldBy, Lasting, RestsIn
 from manualplan.sim.motion import (
     Keyframe,
     MotionContext,
@@ -42,6 +43,8 @@ OFF_SUPPORT = 0.03        # m the object must rise to count as picked
 SLIP = 0.02               # m the object may shift in the gripper while lifted
 UPRIGHT_DEG = 15.0
 SET_DOWN = -0.003              # m below the target height the tool goes before letting go
+INTO_APPROACH = 0.22           # m: an object put into a receptacle (a microwave) comes from
+                               # this far in front, so the arm is clear of it before and after
 CORRECTION_TOLERANCE = 0.003   # m of horizontal miss left uncorrected before lowering
 
 
@@ -77,10 +80,14 @@ class GraspOption:
 
 
 def pick(ctx: MotionContext, body, grasps: list[GraspOption], lift: float = LIFT,
-         container=None) -> Effect:
-    """Grasp `body` by the first of `grasps` the robot can reach and lift it by `lift` m.
-    `container`: a region (with `contains(p_W)`) the body must leave."""
-    return attempt(lambda: _pick(ctx, body, grasps, lift, container))
+         container=None, support=None) -> Effect:
+    """Grasp `body` by the first of `grasps` the robot can reach and lift it by `lift` m off
+    `support` (the body it stands on). `container`: a region (with `contains(p_W)`) the body
+    must leave. From the grasp on, the collision checks carry the body with the gripper."""
+    effect = attempt(lambda: _pick(ctx, body, grasps, lift, container, support))
+    if not effect.ok:
+        ctx.checks.release()
+    return effect
 
 
 def first_reachable(ctx: MotionContext, candidates, frames_for):
@@ -129,7 +136,7 @@ def grasp_poses(station, start, grasps: list[GraspOption]) -> list[GraspPose]:
     return poses
 
 
-def _pick(ctx, body, grasps, lift, container) -> Effect:
+def _pick(ctx, body, grasps, lift, container, support) -> Effect:
     station = ctx.station
     start = station.body_pose(body)
 
@@ -151,7 +158,9 @@ def _pick(ctx, body, grasps, lift, container) -> Effect:
         return unreachable(e, grasps_tried=[g.label for g in grasps])
     play_knots(ctx, knots)
     held_offset = station.tool_pose().inverse().multiply(station.body_pose(body).translation())
-    run_keyframes(ctx, [Keyframe("lift", at(pose, up=lift), touching=(body,), careful=True)])
+    ctx.checks.hold(body)
+    run_keyframes(ctx, [Keyframe("lift", at(pose, up=lift), touching=(body, support),
+                                 careful=True)])
     station.settle(0.2)
     end = station.body_pose(body).translation()
     rise = end[2] - start.translation()[2]
@@ -159,6 +168,8 @@ def _pick(ctx, body, grasps, lift, container) -> Effect:
     held = station.robot_touches(body)
     measured = {"grasp": pose.option.label, "rise_m": rounded(rise),
                 "slip_in_gripper_m": rounded(slip), "in_contact": held,
+                # Two fingers squeeze: each pushes with half the robot's contact force.
+                "grip_force_n": rounded(station.robot_contact_force(body) / 2, 1),
                 "gripper_rad": rounded(station.joint_position("r_gripper_l_finger_joint"))}
     if container is not None:
         measured["out_of_container"] = not container.contains(end)
@@ -203,9 +214,10 @@ def _place(ctx, body, target, region, from_above, near, upright_deg) -> Effect:
                           fingers_normal=fingers_normal, up=up)
 
     clearance = 0.06 if from_above else 0.015
+    back = INTO_APPROACH if from_above else PRE_GRASP
     touching = (body, *near)
     run_keyframes(ctx, [
-        Keyframe("before the target", at(back=PRE_GRASP, up=clearance), move_base=True,
+        Keyframe("before the target", at(back=back, up=clearance), move_base=True,
                  base_for=(at(up=clearance), at(up=SET_DOWN)), touching=touching, careful=True),
         Keyframe("over the target" if from_above else "slide in", at(up=clearance),
                  touching=touching, careful=True),
@@ -229,7 +241,12 @@ def _place(ctx, body, target, region, from_above, near, upright_deg) -> Effect:
         # holds the object while the fingers open, instead of a finger dragging it along.
         Keyframe("lower", at(up=SET_DOWN, shift=shift), touching=touching, careful=True),
         Keyframe("release", gripper=GRIPPER_OPEN, duration=1.0),
-        Keyframe("retreat", at(back=PRE_GRASP, up=0.02, shift=shift), touching=touching),
+    ])
+    ctx.checks.release()
+    # Out the way it came in: up clear of the object, then back along the approach.
+    run_keyframes(ctx, [
+        Keyframe("lift off", at(up=clearance, shift=shift), touching=touching),
+        Keyframe("retreat", at(back=back, up=clearance, shift=shift), touching=near),
     ])
     station.settle(0.3)
     pose = station.body_pose(body)
@@ -283,7 +300,7 @@ class PickUp(Primitive):
         element, live, holding = task.element, task.live, task.gripper.holding
         if holding is not None:
             if holding.name == element.name:
-                raise StepSkipped(f"the {element.name} is already in the gripper")
+                return Effect(True, {}, f"already holding the {element.name}", already=True)
             raise StepSkipped(f"the gripper already holds the {holding.name}")
         container = None
         if task.step.kind is ActionKind.REMOVE:
@@ -291,10 +308,17 @@ class PickUp(Primitive):
             container = next((r for r in map(live.region, live.world.regions)
                               if r.contains(at)), None)
         grasps = [grasp_option(live, element, g) for g in element.grasps]
-        effect = pick(task.motion, live.body(element.body), grasps, container=container)
+        effect = pick(task.motion, live.body(element.body), grasps, container=container,
+                      support=live.support_under(live.position(element)))
         if effect.ok:
             task.gripper.holding = element
         return effect
+
+    def lasting(self, task: Task, effect: Effect) -> tuple[Lasting, ...]:
+        """The object stays in the gripper, where it sits now."""
+        station, body = task.live.station, task.live.body(task.element.body)
+        offset = station.tool_pose().inverse().multiply(station.body_pose(body).translation())
+        return (HeldBy(task.element.name, task.element.body, tuple(map(float, offset)), SLIP),)
 
 
 class PutDown(Primitive):
@@ -315,21 +339,26 @@ class PutDown(Primitive):
         """Carry the object (picking it up first if need be) and set it down in the region."""
         element, live, region = task.element, task.live, task.target
         holding = task.gripper.holding
+        resting = RestsIn(element.name, element.body, region.region).check(live)
+        if holding is None and resting.holds:
+            return Effect(True, resting.measured, f"already in {region.region.name}",
+                          already=True)
         if holding is None or holding.name != element.name:
             picked = PICK_UP.run(task)
             if not picked.ok:
                 return picked
         into = relation_key(task.step.location.relation) == "in"
-        # The gripper works close to the whole appliance the region belongs to (a raised
-        # facing above a K-Cup housing), not only the body the region is on.
-        plant = live.station.plant
-        host = live.frame(region.region.frame).body().model_instance()
-        near = tuple(plant.get_body(b) for b in plant.GetBodyIndices(host))
+        # Only the surface the object is set down on may be touched; the rest of the
+        # appliance (its walls, a raised facing) is kept clear of like everything else.
         effect = place(task.motion, live.body(element.body), region.center_W(), region,
-                       from_above=into, near=near)
+                       from_above=into, near=(live.support_of(region.region),))
         if effect.ok:
             task.gripper.holding = None
         return effect
+
+    def lasting(self, task: Task, effect: Effect) -> tuple[Lasting, ...]:
+        """The object stays in the region, upright and let go."""
+        return (RestsIn(task.element.name, task.element.body, task.target.region),)
 
 
 PICK_UP = PickUp()

@@ -11,11 +11,12 @@ from manualplan.sim.motion import Keyframe, MotionContext, run_keyframes
 from manualplan.sim.primitives.base import Effect, Primitive, Task, attempt, rounded
 from manualplan.sim.scene import GRIPPER_CLOSED
 
-# The closed fingers' front lies this far behind the tool frame's origin along its x axis
-# (measured with signed-distance queries on the PR2's collision hulls).
-FINGERTIP_FRONT = -0.022
+# The closed fingertips' front lies this far ahead of the tool frame's origin along its x
+# axis (measured with signed-distance queries on the PR2's collision hulls: points on the
+# tool's x axis leave the tip hulls at x = 0.020–0.022 m).
+FINGERTIP_FRONT = 0.022
 STANDOFF = 0.05          # m in front of the button before and after a press
-OVERSHOOT = 0.004        # m pushed beyond the threshold (the button's end stop takes the rest)
+OVERSHOOT = 0.008        # m pushed beyond the full travel (the button's end stop takes the rest)
 
 
 def fingertip_target(point, direction, depth: float, tilt: float = 0.08) -> PoseTarget:

@@ -9,6 +9,7 @@ import numpy as np
 
 from manualplan.plan.model import ActionKind
 from manualplan.sim.ik import PoseTarget
+from manualplan.sim.lasting import JointNear, Lasting
 from manualplan.sim.motion import Keyframe, MotionContext, run_keyframes
 from manualplan.sim.primitives.base import Effect, Primitive, Task, attempt, rounded
 from manualplan.sim.scene import GRIPPER_CLOSED, GRIPPER_OPEN
@@ -16,6 +17,7 @@ from manualplan.sim.scene import GRIPPER_CLOSED, GRIPPER_OPEN
 STANDOFF = 0.08
 ACHIEVED = 0.7           # share of the requested angle the knob must turn
 QUARTER_TURN = np.pi / 2
+HOLD_TOLERANCE = 0.15    # rad a turned knob may drift and still count as left where turned
 
 
 def turn(ctx: MotionContext, joint, handle, angle: float) -> Effect:
@@ -77,6 +79,12 @@ class TurnKnob(Primitive):
         knob, live = task.element.knob, task.live
         handle = live.frame(knob.handle.frame), np.asarray(knob.handle.approach, float)
         return turn(task.motion, live.joint(knob.joint), handle, angle=self.angle)
+
+    def lasting(self, task: Task, effect: Effect) -> tuple[Lasting, ...]:
+        """The knob stays where it was turned to."""
+        knob = task.element.knob
+        return (JointNear(task.element.name, knob.joint, task.live.joint_position(knob.joint),
+                          HOLD_TOLERANCE),)
 
 
 PRIMITIVES = (TurnKnob(),)

@@ -22,6 +22,7 @@ from manualplan.sim.world.drake import (
 from manualplan.sim.world.manifest import (
     AFFORDANCES,
     KINDS,
+    Cause,
     Element,
     Grasp,
     Hinge,
@@ -44,7 +45,7 @@ from manualplan.sim.world.names import (
 from manualplan.sim.world.reader import load_world, parse_world
 
 __all__ = [
-    "AFFORDANCES", "KINDS", "RELATIONS", "AmbiguousObjectError", "Element", "Grasp", "Hinge",
+    "AFFORDANCES", "KINDS", "RELATIONS", "AmbiguousObjectError", "Cause", "Element", "Grasp", "Hinge",
     "Knob", "Lift", "Press", "PushPoint", "Ref", "Region", "UnknownLocationError",
     "UnknownObjectError", "World", "add_packages", "add_world_to_plant", "body_of", "frame_of",
     "joint_of", "load_world", "missing_references", "name_tokens", "parse_world",

@@ -221,6 +221,28 @@ class Element:
         return refs
 
 
+# A causal link's verb → (the affordance its target must have, whether it raises the part).
+CAUSED_ACTIONS = {"opens": ("hinge", True), "closes": ("hinge", False),
+                  "raises": ("lift", True), "lowers": ("lift", False)}
+
+
+@dataclass(frozen=True)
+class Cause:
+    """A causal link of an appliance: pressing the `trigger` button past its threshold
+    makes the `target` hinge or lift part move by itself (`action`: opens, closes, raises,
+    lowers), as a sprung cover does when its button releases the latch. Simulated as a
+    spring on the target's joint from the moment of the press, never staged in the world."""
+
+    trigger: str          # element names
+    action: str
+    target: str
+
+    @property
+    def raising(self) -> bool:
+        """Whether the target is driven open / up."""
+        return CAUSED_ACTIONS[self.action][1]
+
+
 class UnknownLocationError(ManualplanError):
     """The element exists but has no region for the relation asked ("beneath the counter")."""
 
@@ -237,6 +259,7 @@ class World:
     regions: tuple[Region, ...]
     robot_base: Vec3 = (0.0, 0.0, 0.0)       # PR2 base joints x, y, theta at the start
     robot_joints: tuple[tuple[str, float], ...] = ()   # other PR2 joints' start positions
+    causes: tuple[Cause, ...] = ()
     packages: dict[str, Path] = field(default_factory=lambda: {MODELS_PACKAGE: models_dir()})
 
     @property

@@ -37,7 +37,9 @@ from manualplan.data import MODELS_PACKAGE, models_dir
 from manualplan.errors import ManualplanError, SourceError
 from manualplan.io import read_text
 from manualplan.sim.world.manifest import (
+    CAUSED_ACTIONS,
     DEFAULT_PLACES,
+    Cause,
     KINDS,
     Element,
     Grasp,
@@ -363,6 +365,39 @@ def _check_unique_names(src: _Source, elements: list[Element], nodes: list[yaml.
                                 f"a name of {owner!r}")
 
 
+def _causes(src: _Source, node: yaml.Node, elements: list[Element]) -> tuple[Cause, ...]:
+    """The manifest's `causes`: each `{when: <button>, opens|closes|raises|lowers: <part>}`,
+    naming elements by their canonical names."""
+    by_name = {e.name: e for e in elements}
+
+    def named(n: yaml.Node, what: str) -> Element:
+        name = src.string(n, what)
+        if name not in by_name:
+            close = difflib.get_close_matches(name, list(by_name), n=3, cutoff=0.4)
+            raise src.error(n, f"{what}: no element named {name!r}",
+                            expected=("one of " + ", ".join(close)) if close else None)
+        return by_name[name]
+
+    causes = []
+    for item in src.sequence(node, "causes"):
+        m = src.mapping(item, "a cause", required=("when",), optional=tuple(CAUSED_ACTIONS))
+        actions = [a for a in CAUSED_ACTIONS if a in m]
+        if len(actions) != 1:
+            raise src.error(item, "a cause needs exactly one of " + ", ".join(CAUSED_ACTIONS))
+        action = actions[0]
+        trigger = named(m["when"], "cause 'when'")
+        if trigger.press is None:
+            raise src.error(m["when"], f"cause 'when': the {trigger.name} is {trigger.kind}, "
+                                       "not a button that can be pressed")
+        target = named(m[action], f"cause {action!r}")
+        needed = CAUSED_ACTIONS[action][0]
+        if not target.has(needed):
+            raise src.error(m[action], f"cause {action!r}: the {target.name} has no {needed} "
+                                       f"to be {action.removesuffix('s')}ed by it")
+        causes.append(Cause(trigger.name, action, target.name))
+    return tuple(causes)
+
+
 def parse_world(text: str, path: Path) -> World:
     """The world in `text` (the contents of the file at `path`, named in the errors).
 
@@ -394,7 +429,7 @@ def parse_world(text: str, path: Path) -> World:
     directives_text = text[directives_key.start_mark.index:directives.end_mark.index].rstrip()
 
     manifest = src.mapping(top["manualplan"], "the manifest",
-                           required=("elements",), optional=("robot", "regions"))
+                           required=("elements",), optional=("robot", "regions", "causes"))
     robot_base: Vec3 = (0.0, 0.0, 0.0)
     robot_joints: tuple[tuple[str, float], ...] = ()
     if "robot" in manifest:
@@ -418,9 +453,10 @@ def parse_world(text: str, path: Path) -> World:
     elements = [_element(src, n, models, regions) for n in element_nodes]
     _check_unique_names(src, elements, element_nodes)
     _check_references(src, elements, regions.values(), directive_models.known)
+    causes = _causes(src, manifest["causes"], elements) if "causes" in manifest else ()
     return World(path=path, directives_text=directives_text, models=models,
                  elements=tuple(elements), regions=tuple(regions.values()),
-                 robot_base=robot_base, robot_joints=robot_joints)
+                 robot_base=robot_base, robot_joints=robot_joints, causes=causes)
 
 
 def load_world(path: str | Path) -> World:
