@@ -313,6 +313,7 @@ def button(name: str, parent: str, face_x: float, y: float, z: float, color,
 # vertically on a flat tab) is rolled by 90 degrees. The PR2 reaches a pod on a counter or
 # over a pocket best from 45 degrees above, not from straight above.
 TOP_GRASP_RPY = (0.0, math.pi / 2, 0.0)
+TOP_PINCH_RPY = (math.pi / 2, math.pi / 2, 0.0)   # from above, the fingers closing along x
 PINCH_RPY = (math.pi / 2, 0.0, 0.0)
 DOWN_45_RPY = (0.0, math.pi / 4, 0.0)
 
@@ -437,7 +438,9 @@ def coffee_maker() -> Model:
         (Part("cover_plate", Box((0.16, 0.08, 0.015), (0.08, 0.0, 0.0075)), WHITE),
          span_box("cover_handle", (0.125, 0.145), (-0.03, 0.03), (0.015, 0.035), WHITE)),
         0.15, xyz=cover_hinge_at, com_override=(0.0, 0.0, 0.0),
-        frames=(Frame("tank_cover_handle_grasp", (0.135, 0.0, 0.025), TOP_GRASP_RPY),
+        # The fingers close across the handle's 2 cm, not along its 6 cm: closing along
+        # it, the inner finger came down on the column beside the tank.
+        frames=(Frame("tank_cover_handle_grasp", (0.135, 0.0, 0.025), TOP_PINCH_RPY),
                 Frame("tank_cover_push_point", (0.045, 0.0, 0.015), TOP_GRASP_RPY)))
     cover_hinge = Joint("tank_cover_hinge", "revolute", "body", "tank_cover",
                         (0.0, -1.0, 0.0), 0.0, 1.3, 0.3)

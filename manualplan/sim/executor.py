@@ -26,7 +26,7 @@ from dataclasses import dataclass, replace
 
 from manualplan.plan.model import Plan, Step
 from manualplan.sim.ik import IkSolver
-from manualplan.sim.lasting import JointPast, Lasting, Verdict, element_state
+from manualplan.sim.lasting import END, JointPast, Kept, Lasting, Ledger, element_state
 from manualplan.sim.mechanisms import Mechanisms
 from manualplan.sim.motion import MotionContext, MotionError, back_to_ready
 from manualplan.sim.primitives import (
@@ -73,26 +73,20 @@ class Outcome:
     lasting: tuple[Lasting, ...] = ()
 
 
-@dataclass
-class Kept:
-    """A lasting condition of step `step_id` and its last check."""
-
-    step_id: str
-    condition: Lasting
-    verdict: Verdict
-    broken_by: str | None = None
-    superseded_by: str | None = None
-
-    @property
-    def active(self) -> bool:
-        """Whether it is still checked (neither broken nor superseded)."""
-        return self.broken_by is None and self.superseded_by is None
-
-    def report(self) -> LastingReport:
-        """The condition as the step's report gives it."""
-        v = self.verdict
-        return LastingReport(self.condition.describe(), v.holds, v.text, v.measured,
-                             self.broken_by, self.superseded_by)
+def with_lasting(report: StepReport, kept: list[Kept]) -> StepReport:
+    """The step's report with its lasting conditions as last checked, and undone (with
+    what was found, and by which step) if one of them broke."""
+    lasting = tuple(LastingReport(k.condition.describe(), k.verdict.holds, k.verdict.text,
+                                  k.verdict.measured, k.broken_by, k.superseded_by)
+                    for k in kept)
+    broken = next((k for k in kept if k.broken_by is not None), None)
+    if broken is None:
+        return replace(report, lasting=lasting)
+    by = broken.broken_by
+    when = ("at the end of the plan" if by == END else
+            "by its own retreat" if by == report.id else f"by step {by}")
+    return replace(report, status=Status.UNDONE, lasting=lasting, undone_by=by,
+                   reason=f"undone {when}: {broken.verdict.text}")
 
 
 class Executor:
@@ -118,7 +112,7 @@ class Executor:
         the earlier ones are checked again, and once more at the end of the plan."""
         check_plan(self.world, plan, self.skip_unknown)
         outcomes: list[Outcome] = []
-        kept: list[Kept] = []
+        ledger = Ledger()
         failed = False
         for step in plan.steps:
             if failed:
@@ -126,57 +120,26 @@ class Executor:
             else:
                 outcome = self.carry_out(step)
                 failed = outcome.report.status is Status.FAILED
-                self._recheck(kept, outcome)
+                ledger.after_step(step.id, outcome.acted_on, outcome.lasting, self.live)
             outcomes.append(outcome)
             if on_step is not None:
                 on_step(outcome.report)
-        return self.finish(plan, outcomes, kept)
+        return self.finish(plan, outcomes, ledger)
 
-    def finish(self, plan: Plan, outcomes: list[Outcome], kept: list[Kept]) -> Report:
+    def finish(self, plan: Plan, outcomes: list[Outcome], ledger: Ledger) -> Report:
         """The report of the steps carried out so far: leave the world alone for a moment,
-        check every effect that should still hold once more ("end"), and read the final
-        state of every element a step acted on."""
-        if any(k.active for k in kept):
+        check every effect that should still hold once more (the end-of-plan check), and
+        read the final state of every element a step acted on."""
+        if ledger.active():
             self.station.settle(END_SETTLE)
-            for k in kept:
-                if k.active:
-                    k.verdict = k.condition.check(self.live)
-                    k.broken_by = None if k.verdict.holds else "end"
-        steps = tuple(self._with_lasting(o.report, [k for k in kept if k.step_id == o.report.id])
-                      for o in outcomes)
+            ledger.at_end(self.live)
+        steps = tuple(with_lasting(o.report, ledger.of_step(o.report.id)) for o in outcomes)
         touched = dict.fromkeys(name for o in outcomes for name in o.acted_on)
         final = tuple(element_state(self.live, self.world.element(name)) for name in touched)
         cfg = self.station.config
         return Report.of(plan.source, str(self.world.path), steps,
                          {"time_step": cfg.time_step, "contact_model": cfg.contact_model},
                          tuple(self.motion.ik_times), final)
-
-    def _recheck(self, kept: list[Kept], outcome: Outcome) -> None:
-        """After a step: its element's earlier conditions are superseded, its own are added,
-        and every condition still active is checked on the world as it is now."""
-        step_id = outcome.report.id
-        for k in kept:
-            if k.active and k.condition.element in outcome.acted_on:
-                k.superseded_by = step_id
-        kept += [Kept(step_id, c, c.check(self.live)) for c in outcome.lasting]
-        for k in kept:
-            if k.active:
-                k.verdict = k.condition.check(self.live)
-                if not k.verdict.holds:
-                    k.broken_by = step_id
-
-    @staticmethod
-    def _with_lasting(report: StepReport, kept: list[Kept]) -> StepReport:
-        """The step's report with its lasting conditions, and undone if one broke."""
-        broken = next((k for k in kept if k.broken_by is not None), None)
-        lasting = tuple(k.report() for k in kept)
-        if broken is None:
-            return replace(report, lasting=lasting)
-        by = broken.broken_by
-        when = ("at the end of the plan" if by == "end" else
-                "by its own retreat" if by == report.id else f"by step {by}")
-        return replace(report, status=Status.UNDONE, lasting=lasting, undone_by=by,
-                       reason=f"undone {when}: {broken.verdict.text}")
 
     def carry_out(self, step: Step) -> Outcome:
         """Carry out one step: done, already done, or failed with its measured effect, or

@@ -146,7 +146,11 @@ class IkSolver:
                                   "the position or orientation is out of reach")
                 continue
             for k, target in enumerate(targets):
-                result = self.solve(target, q, touching=touching, attempts=3)
+                # Where the robot goes now (the stance) keeps clear of the fixed world; only
+                # the later poses may touch what the motion touches (a free object in hand
+                # is touched throughout).
+                near = touching if k else tuple(b for b in touching if b.is_floating_base_body())
+                result = self.solve(target, q, touching=near, attempts=3)
                 if not result.ok:
                     break
                 first = result if k == 0 else first

@@ -12,7 +12,7 @@ world (`LiveWorld`); `check` returns a `Verdict` with the numbers it read.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -148,6 +148,64 @@ Lasting = JointPast | JointNear | RestsIn | HeldBy
 def tilt_deg(pose) -> float:
     """How far (degrees) a pose's z axis leans from the vertical."""
     return float(np.degrees(np.arccos(np.clip(pose.rotation().matrix()[2, 2], -1.0, 1.0))))
+
+
+END = "end"     # what `Kept.broken_by` says when the end-of-plan check found it broken
+
+
+@dataclass
+class Kept:
+    """A lasting condition of step `step_id` and its last check; `broken_by` is the step
+    after which it no longer held (or END), `superseded_by` the later step that acted on
+    its element."""
+
+    step_id: str
+    condition: Lasting
+    verdict: Verdict
+    broken_by: str | None = None
+    superseded_by: str | None = None
+
+    @property
+    def active(self) -> bool:
+        """Whether it is still checked (neither broken nor superseded)."""
+        return self.broken_by is None and self.superseded_by is None
+
+
+@dataclass
+class Ledger:
+    """The lasting conditions of a run's steps, kept and checked again as the run goes."""
+
+    kept: list[Kept] = field(default_factory=list)
+
+    def after_step(self, step_id: str, acted_on: tuple[str, ...],
+                   conditions: tuple[Lasting, ...], live: LiveWorld) -> None:
+        """After a step: the earlier conditions on the elements it acted on are superseded,
+        its own are added, and every condition still active is checked on the world now;
+        one that fails was broken by this step."""
+        for k in self.kept:
+            if k.active and k.condition.element in acted_on:
+                k.superseded_by = step_id
+        self.kept += [Kept(step_id, c, c.check(live)) for c in conditions]
+        self._check(live, step_id)
+
+    def at_end(self, live: LiveWorld) -> None:
+        """The end-of-plan check of every condition still active."""
+        self._check(live, END)
+
+    def _check(self, live: LiveWorld, by: str) -> None:
+        for k in self.kept:
+            if k.active:
+                k.verdict = k.condition.check(live)
+                if not k.verdict.holds:
+                    k.broken_by = by
+
+    def active(self) -> list[Kept]:
+        """The conditions still checked."""
+        return [k for k in self.kept if k.active]
+
+    def of_step(self, step_id: str) -> list[Kept]:
+        """The conditions step `step_id` made, in order."""
+        return [k for k in self.kept if k.step_id == step_id]
 
 
 @dataclass(frozen=True)

@@ -122,8 +122,11 @@ def checked(ctx: MotionContext, start: np.ndarray, knots: list[Knot]) -> list[Kn
     keyframe's bodies; MotionError when a segment cannot be made free."""
     tracked = [k for k, j in enumerate(ctx.station.actuated_joints) if j.name() in IK_JOINTS]
     out: list[Knot] = []
-    previous = start
+    previous, previous_exempt = start, ()
     for knot in knots:
+        # A segment may touch what its keyframe touches and what the one before touched:
+        # backing off a button starts in contact with it.
+        exempt = (*previous_exempt, *knot.exempt)
         if np.abs(knot.posture - previous)[tracked].max() < 1e-6:
             out.append(knot)            # the fingers alone: closing on a handle is meant
         elif knot.transit:
@@ -135,11 +138,11 @@ def checked(ctx: MotionContext, start: np.ndarray, knots: list[Knot]) -> list[Kn
                     for p in path[:-1]]
             out.append(knot)
         else:
-            hit = ctx.checks.collision(previous, knot.posture, knot.exempt)
+            hit = ctx.checks.collision(previous, knot.posture, exempt)
             if hit is not None:
                 raise MotionError(knot.name, f"{hit} on the way", {"collision": str(hit)})
             out.append(knot)
-        previous = knot.posture
+        previous, previous_exempt = knot.posture, knot.exempt
     return out
 
 

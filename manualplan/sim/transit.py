@@ -28,6 +28,7 @@ from manualplan.sim.scene import GRIPPER_JOINT, RIGHT_ARM, Station
 
 EDGE_STEP = 0.05          # rad (or m) between the configurations an edge check tests
 PADDING = 0.005           # m kept between the robot (and what it holds) and the world
+BACK_UP = 0.25            # m the base backs away from the appliance before folding the arm
 # The arm folded in front of the torso, low and close (the PR2's usual "tuck"), for moving
 # the base near the counter with nothing sticking out.
 RIGHT_TUCKED = {"r_shoulder_pan_joint": -0.05, "r_shoulder_lift_joint": 1.25,
@@ -78,6 +79,7 @@ class CollisionChecks:
         self.current_exempt: frozenset[int] | None = None
         self.holding = None
         self.holder = station.tool_frame.body()
+        self.rng = np.random.default_rng(0)
         self.actuated_starts = [j.position_start() for j in station.actuated_joints]
         gripper = station.actuated_index(GRIPPER_JOINT)
         self.fingers = [(j.position_start(), gripper) for j in map(
@@ -161,20 +163,77 @@ class CollisionChecks:
     # --- transits ----------------------------------------------------------------------
     def route(self, start: np.ndarray, goal: np.ndarray) -> tuple[list[np.ndarray], Collision | None]:
         """Postures from `start` to `goal` (ending with `goal`) whose every segment is
-        free: straight there, else with the arm folded (ready, then tucked) while the base
-        and torso move. ([], the first collision of the straight route) when none is."""
+        free: straight there; else the arm folded (ready, then tucked) while the base and
+        torso move, the base first backing away from the appliance (at either end) when
+        folding or unfolding right beside it would hit it. ([], the first collision of the
+        straight route) when no route is free."""
         direct = self.collision(start, goal)
         if direct is None:
             return [goal], None
         home = self.station.home_actuated_positions()
         ready = {n: home[self.station.actuated_index(n)] for n in RIGHT_ARM}
         for arm in (ready, RIGHT_TUCKED):
-            folded_here, folded_there = self.with_arm(start, arm), self.with_arm(goal, arm)
-            path = [folded_here, folded_there, goal]
-            points = [start, *path]
-            if all(self.collision(p, q) is None for p, q in zip(points, points[1:])):
-                return path, None
+            for back_out, back_in in ((0.0, 0.0), (BACK_UP, 0.0), (0.0, BACK_UP),
+                                      (BACK_UP, BACK_UP)):
+                out = self.backed_up(start, back_out)
+                into = self.backed_up(goal, back_in)
+                path = [out, self.with_arm(out, arm), self.with_arm(into, arm), into, goal]
+                path = [p for k, p in enumerate(path)
+                        if np.abs(p - ([start] + path)[k]).max() > 1e-9]
+                points = [start, *path]
+                if all(self.collision(p, q) is None for p, q in zip(points, points[1:])):
+                    return path, None
+        # Fold and unfold the arm by a searched path where the straight one collides (an
+        # arm reaching over the appliance); the base still moves with the arm folded.
+        for arm in (ready, RIGHT_TUCKED):
+            for back_out, back_in in ((0.0, 0.0), (BACK_UP, BACK_UP)):
+                out, into = self.backed_up(start, back_out), self.backed_up(goal, back_in)
+                folded_out, folded_in = self.with_arm(out, arm), self.with_arm(into, arm)
+                base_moves = ((start, out), (folded_out, folded_in), (into, goal))
+                if any(self.collision(p, q) is not None for p, q in base_moves if p is not q):
+                    continue
+                fold = self.arm_path(out, folded_out)
+                unfold = self.arm_path(folded_in, into) if fold is not None else None
+                if fold is not None and unfold is not None:
+                    path = [out, *fold, folded_in, *unfold, goal]
+                    return [p for k, p in enumerate(path)
+                            if np.abs(p - ([start] + path)[k]).max() > 1e-9], None
         return [], direct
+
+    def arm_path(self, start: np.ndarray, goal: np.ndarray) -> list[np.ndarray] | None:
+        """Collision-free arm postures from `start` to `goal` (base and torso fixed; the
+        list ends with `goal`): the straight segment when it is free, else a path found by
+        RRT-Connect over the arm's joints and shortened; None when none is found."""
+        if self.collision(start, goal) is None:
+            return [goal]
+        arm = [self.station.actuated_index(n) for n in RIGHT_ARM]
+        joints = [self.station.plant.GetJointByName(n, self.station.robot) for n in RIGHT_ARM]
+        lower = np.array([j.position_lower_limits()[0] for j in joints])
+        upper = np.array([j.position_upper_limits()[0] for j in joints])
+        middle = (start[arm] + goal[arm]) / 2
+        lower = np.where(np.isfinite(lower), lower, middle - np.pi)
+        upper = np.where(np.isfinite(upper), upper, middle + np.pi)
+
+        def posture(a: np.ndarray) -> np.ndarray:
+            p = start.copy()
+            p[arm] = a
+            return p
+
+        def free(a, b) -> bool:
+            return self.collision(posture(a), posture(b)) is None
+
+        path = rrt_connect(start[arm], goal[arm], lower, upper, free, self.rng)
+        if path is None:
+            return None
+        return [posture(a) for a in shortcut(path, free, self.rng)[1:]]
+
+    def backed_up(self, posture: np.ndarray, distance: float) -> np.ndarray:
+        """`posture` with the base moved `distance` m backwards along its heading."""
+        moved = posture.copy()
+        x, y, theta = (self.station.actuated_index(n) for n in ("x", "y", "theta"))
+        moved[x] -= distance * np.cos(posture[theta])
+        moved[y] -= distance * np.sin(posture[theta])
+        return moved
 
     def with_arm(self, posture: np.ndarray, arm: dict[str, float]) -> np.ndarray:
         """`posture` with the right arm at `arm` (joint → rad; the others as they are)."""
@@ -183,3 +242,65 @@ class CollisionChecks:
             if name in arm:
                 folded[self.station.actuated_index(name)] = arm[name]
         return folded
+
+
+RRT_STEP = 0.3            # rad a search tree grows by at a time
+RRT_ITERATIONS = 600
+SHORTCUTS = 40
+
+
+def rrt_connect(start, goal, lower, upper, free, rng) -> list[np.ndarray] | None:
+    """A path from `start` to `goal` inside the box [lower, upper] whose every segment
+    `free(a, b)` allows, by RRT-Connect (Kuffner & LaValle 2000): two trees, grown towards
+    random samples and towards each other. None when none is found in RRT_ITERATIONS."""
+    trees = ([np.asarray(start, float)], [np.asarray(goal, float)])
+    parents = ([-1], [-1])
+
+    def extend(k: int, target: np.ndarray) -> int | None:
+        nodes = trees[k]
+        nearest = int(np.argmin([np.linalg.norm(n - target) for n in nodes]))
+        step = target - nodes[nearest]
+        distance = np.linalg.norm(step)
+        new = target if distance <= RRT_STEP else nodes[nearest] + step * RRT_STEP / distance
+        if not free(nodes[nearest], new):
+            return None
+        nodes.append(new)
+        parents[k].append(nearest)
+        return len(nodes) - 1
+
+    def branch(k: int, i: int) -> list[np.ndarray]:
+        out = []
+        while i != -1:
+            out.append(trees[k][i])
+            i = parents[k][i]
+        return out
+
+    for iteration in range(RRT_ITERATIONS):
+        grow = iteration % 2
+        sample = rng.uniform(lower, upper)
+        added = extend(grow, sample)
+        if added is None:
+            continue
+        other = 1 - grow
+        # Connect: the other tree steps towards the new node until it reaches or is blocked.
+        while True:
+            reached = extend(other, trees[grow][added])
+            if reached is None:
+                break
+            if np.linalg.norm(trees[other][reached] - trees[grow][added]) < 1e-9:
+                a, b = branch(grow, added), branch(other, reached)
+                forward = a[::-1] + b[1:] if grow == 0 else b[::-1] + a[1:]
+                return forward
+    return None
+
+
+def shortcut(path: list[np.ndarray], free, rng) -> list[np.ndarray]:
+    """The path with random stretches replaced by straight segments where those are free."""
+    path = list(path)
+    for _ in range(SHORTCUTS):
+        if len(path) <= 2:
+            break
+        i, j = sorted(rng.choice(len(path), 2, replace=False))
+        if j - i > 1 and free(path[i], path[j]):
+            path = path[:i + 1] + path[j:]
+    return path

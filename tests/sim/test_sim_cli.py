@@ -75,16 +75,17 @@ def report_of(*statuses: Status) -> Report:
         if status in (Status.DONE, Status.FAILED):
             effect = Effect(status is Status.DONE, {"rise_m": 0.09 if status is Status.DONE else 0.0},
                             "lifted" if status is Status.DONE else "pick failed: not lifted")
-        steps.append(StepReport(str(i + 1), "pick", "pick", "cup", status,
+        steps.append(StepReport(str(i + 1), "pick", "pick", "cup", False, status,
                                 "skipped: no primitive" if status is Status.SKIPPED else "",
                                 effect, sim_time=2.0, wall_time=1.0))
-    return Report("plan.json", "worlds/w.yaml", tuple(steps))
+    return Report.of("plan.json", "worlds/w.yaml", tuple(steps))
 
 
 def test_report_json_counts_and_real_time_factor():
     data = report_of(Status.DONE, Status.SKIPPED, Status.FAILED, Status.NOT_RUN).to_json()
     assert data["ok"] is False
-    assert data["counts"] == {"done": 1, "failed": 1, "skipped": 1, "not run": 1}
+    assert data["counts"] == {"done": 1, "already": 0, "undone": 0, "failed": 1, "skipped": 1,
+                              "not run": 1}
     assert data["real_time_factor"] == pytest.approx(2.0)
     assert data["steps"][2]["effect"]["measured"] == {"rise_m": 0.0}
 
@@ -94,6 +95,8 @@ def test_report_table_shows_the_failed_step_and_its_measurements():
     assert "step 2 failed: pick failed: not lifted" in table
     assert "rise_m: 0.0" in table
     assert report_of(Status.DONE, Status.SKIPPED).ok
+    assert report_of(Status.DONE, Status.ALREADY).ok
+    assert not report_of(Status.UNDONE, Status.DONE).ok      # an effect undone is not achieved
 
 
 @pytest.mark.slow

@@ -39,6 +39,7 @@ MARGIN = 0.15            # rad (or m/10) driven past the threshold, so the part'
 WAYPOINT_STEP = 0.12     # rad between path waypoints
 PUSH_DEPTH = 0.012       # m the fingertips lead the surface they push
 STANDOFF = 0.06
+BACK_OFF = 0.10          # m the gripper backs off along its approach when done
 SPEED = 0.5              # rad/s along the path
 PUSH_TILT = 1.2          # rad the gripper may point away from the push direction
 LET_GO_PUSH = 0.015      # m further along the path while the fingers open
@@ -175,16 +176,19 @@ def articulation_frames(ctx, joint, raising, threshold, contact: Contact, start)
         # Opening fingers nudge the handle back: keep pressing on along the path meanwhile.
         tangent = poses[-1].translation() - poses[-2].translation()
         tangent /= max(np.linalg.norm(tangent), 1e-9)
+        # (Loosely: at the edge of the reach the push is what gives.)
         pressing = replace(at(poses[-1], tolerance=HELD_TILT),
-                           position=tuple(poses[-1].translation() + LET_GO_PUSH * tangent))
+                           position=tuple(poses[-1].translation() + LET_GO_PUSH * tangent),
+                           position_tolerance=LET_GO_PUSH)
         # Backing off may tilt the wrist: only getting clear matters.
-        away = np.asarray(pressing.position) - STANDOFF * np.asarray(pressing.approach)
+        away = np.asarray(pressing.position) - BACK_OFF * np.asarray(pressing.approach)
         back_off = replace(pressing, position=tuple(away), approach_tolerance=0.6,
                            fingers_perpendicular_to=None, position_tolerance=0.025)
+        # Backing off touches nothing: the transit after it starts clear of the appliance.
         frames += [Keyframe("hold", duration=0.3),
                    Keyframe("let go", pressing, gripper=GRIPPER_OPEN, duration=0.8,
                             touching=touching),
-                   Keyframe("back off", back_off, touching=touching)]
+                   Keyframe("back off", back_off)]
     else:
         def at(X, depth=PUSH_DEPTH):
             # The fingertips push along the path; the gripper may point up to PUSH_TILT off
@@ -197,8 +201,8 @@ def articulation_frames(ctx, joint, raising, threshold, contact: Contact, start)
         frames = [Keyframe("touch", at(poses[0], 0.0), touching=touching)]
         frames += [Keyframe(f"push to {v:.2f}", at(X), duration=segment, touching=touching)
                    for v, X in zip(values[1:], poses[1:])]
-        back_off = replace(at(poses[-1], -STANDOFF), position_tolerance=0.025)
-        frames += [Keyframe("back off", back_off, touching=touching)]
+        back_off = replace(at(poses[-1], -BACK_OFF), position_tolerance=0.025)
+        frames += [Keyframe("back off", back_off)]
     return stance, frames
 
 

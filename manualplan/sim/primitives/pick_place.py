@@ -43,7 +43,7 @@ OFF_SUPPORT = 0.03        # m the object must rise to count as picked
 SLIP = 0.02               # m the object may shift in the gripper while lifted
 UPRIGHT_DEG = 15.0
 SET_DOWN = -0.003              # m below the target height the tool goes before letting go
-INTO_APPROACH = 0.22           # m: an object put into a receptacle (a microwave) comes from
+INTO_APPROACH = 0.17           # m: an object put into a receptacle (a microwave) comes from
                                # this far in front, so the arm is clear of it before and after
 CORRECTION_TOLERANCE = 0.003   # m of horizontal miss left uncorrected before lowering
 

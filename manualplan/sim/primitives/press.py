@@ -57,7 +57,7 @@ def _press(ctx, joint, point_frame, direction_in_frame, threshold, release, time
         touching = (joint.child_body(), joint.parent_body())
         frames = [Keyframe("press", pressed, duration=0.5, touching=touching),
                   Keyframe("hold", gripper=GRIPPER_CLOSED, duration=0.15),
-                  Keyframe("back off", standoff, duration=0.4, touching=touching)]
+                  Keyframe("back off", standoff, duration=0.4)]
         if k == 0:
             frames.insert(0, Keyframe("before the button", standoff, GRIPPER_CLOSED,
                                       move_base=True, base_for=pressed, touching=touching))
