@@ -45,7 +45,7 @@ manualplan:
     body: door
     hinge:
       joint: door_hinge
-      open_threshold: 1.0
+      open_threshold: 1.3
       closed_threshold: 0.05
       handle: {frame: door_handle_grasp, approach: [1, 0, 0]}
       push: {point: door_push_point, direction: [1, 0, 0]}

@@ -129,6 +129,7 @@ def checked(ctx: MotionContext, start: np.ndarray, knots: list[Knot]) -> list[Kn
         exempt = (*previous_exempt, *knot.exempt)
         if np.abs(knot.posture - previous)[tracked].max() < 1e-6:
             out.append(knot)            # the fingers alone: closing on a handle is meant
+            continue                    # (and what the arm touched, it still touches)
         elif knot.transit:
             path, hit = ctx.checks.route(previous, knot.posture)
             if not path:

@@ -114,12 +114,14 @@ def test_hinges_open_to_their_limit_and_stay_where_left(world_name, element_name
     assert -1e-3 <= bench.position(art.joint) <= closed_at
 
 
-def test_the_tank_cover_starts_open_and_the_facing_closed():
+def test_the_tank_cover_and_the_facing_start_closed():
+    # Nothing is staged: the water marking button opens the cover (a cause the manifest
+    # declares; Text 2's test sees it happen).
     bench = Bench("coffee_maker")
     cover = bench.world.element("Hot Water Tank cover").hinge
     facing = bench.world.element("front facing").lift
     bench.run(0.3)
-    assert bench.position(cover.joint) >= cover.open_threshold
+    assert bench.position(cover.joint) <= cover.closed_threshold
     assert bench.position(facing.joint) <= facing.down_threshold
 
 

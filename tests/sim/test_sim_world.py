@@ -419,3 +419,39 @@ def test_text2_objects_resolve_and_the_rest_are_reported_unknown():
     # The text's protective sheet is named in the manifest but left out of the model.
     sheet = w.resolve(obj("protective sheet"))
     assert sheet.kind == "not_modelled" and sheet.note
+
+
+# ---------------------------------------------------------------- causal links
+
+
+def test_the_coffee_maker_declares_its_button_opening_the_tank_cover():
+    (cause,) = world("coffee_maker").causes
+    assert (cause.trigger, cause.action, cause.target) == (
+        "water marking button", "opens", "Hot Water Tank cover")
+    assert cause.raising
+
+
+def cause_world(causes: str) -> str:
+    text = world_file("test_hinge").read_text(encoding="utf-8")
+    return text.replace("  elements:\n", "  causes:\n" + textwrap.indent(causes, "  ")
+                        + "  elements:\n", 1)
+
+
+@pytest.mark.parametrize("causes, message", [
+    ("- {when: start button, opens: door}\n", None),
+    ("- {when: start buton, opens: door}\n", "no element named 'start buton'"),
+    ("- {when: door, opens: door}\n", "not a button that can be pressed"),
+    ("- {when: start button, raises: door}\n", "the door has no lift for the start button"),
+    ("- {when: start button}\n", "exactly one of opens, closes, raises, lowers"),
+    ("- {when: start button, opens: door, closes: door}\n", "exactly one of"),
+    ("- {when: start button, spins: door}\n", "unknown key 'spins'"),
+])
+def test_causes_name_a_button_and_a_part_it_moves(causes, message):
+    text = cause_world(causes)
+    if message is None:
+        (cause,) = parse_world(text, Path("w.yaml")).causes
+        assert (cause.trigger, cause.target) == ("start button", "door")
+        return
+    with pytest.raises(SourceError) as err:
+        parse_world(text, Path("w.yaml"))
+    assert message in str(err.value) and str(err.value).startswith("w.yaml:")

@@ -393,7 +393,7 @@ def _causes(src: _Source, node: yaml.Node, elements: list[Element]) -> tuple[Cau
         needed = CAUSED_ACTIONS[action][0]
         if not target.has(needed):
             raise src.error(m[action], f"cause {action!r}: the {target.name} has no {needed} "
-                                       f"to be {action.removesuffix('s')}ed by it")
+                                       f"for the {trigger.name} to move")
         causes.append(Cause(trigger.name, action, target.name))
     return tuple(causes)
 
