@@ -56,7 +56,7 @@ SCENARIOS = {
         step("pick", "cup", id="1"), step("place", "cup", location=("on", "target area"), id="2")))),
     "lift_lower": ("test_lift", lambda: Plan("bench", None, (
         step("lift", "facing", ["front"], id="1"), step("lower", "facing", ["front"], id="2")))),
-    "close": ("coffee_maker", lambda: Plan("bench", None, (
+    "close": ("test_lift", lambda: Plan("bench", None, (
         step("close", "cover", ["Hot", "Water", "Tank"]),))),
     "turn": ("test_hinge", lambda: Plan("bench", None, (step("turn", "knob", ["timer"]),))),
     "text1": ("thermos_pot", text1),

@@ -1,105 +1,143 @@
-"""Can the PR2 reach every affordance of a world? Run after moving or resizing a model:
+"""Can the PR2 carry out every motion a world's manifest offers? Run after moving or resizing
+a model:
 
     MANUALPLAN_DRAKE_MODELS=../shared/drake_models OMP_NUM_THREADS=1 \
         .venv/bin/python models/check_reach.py worlds/thermos_pot.yaml [more worlds]
 
-For each press point, grasp, handle and push point in the manifest, and for each graspable
-object set down in each region, it solves the tool pose with the simulator's own IK (base
-placed by `IkSolver.solve_placing_base`, minimum distance to the world) and prints
-OK/FAIL with the solve time. Poses are taken in the world's start state, except that a
-lift part is raised (to its up threshold + 0.15 rad) for the set-down poses: it covers the
-K-Cup housing.
-Exit status 1 if an affordance pose fails (except in a world named *unreachable*); an
-object that cannot be set down in some region ("K-Cup in Hot Water Tank") is listed as "no"
-without failing the check.
+For each press point, grasp, handle, push point and knob, and for each graspable object set
+down in each region, it builds the keyframes the simulator's own primitive would play (the
+stance, every pose along the motion: a hinge's handle all the way open, a press in and
+out, a pick up to its lift, a set-down from its approach to the surface) and solves them as
+the simulator does: IK with the base placed, minimum distance to the world, and every
+segment collision-checked from the robot's ready posture. Nothing is simulated: a part that
+is lowered or closed is set where the raising motion leaves it first, and an object is set
+down without the copy of it the gripper would carry. Prints OK/FAIL with the solve time.
+
+Exit status 1 if a motion fails (except in a world named *unreachable*); an object that
+cannot be set down in some region ("K-Cup in Hot Water Tank") is listed as "no" without
+failing the check.
 """
 
 from __future__ import annotations
 
 import sys
+import time
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable
 
 import numpy as np
 
-from manualplan.sim.ik import IkSolver, PoseTarget
-from manualplan.sim.motion import base_heading
-from manualplan.sim.scene import Station, StationConfig
-from manualplan.sim.world import Grasp, World, frame_of, joint_of, load_world
-
-# Objects that are set down from above are released this high over the region (m).
-DROP_HEIGHT = {"receptacle": 0.055}
-LIFT_MARGIN = 0.15      # rad a lift primitive drives past the up threshold
+from manualplan.sim.executor import Executor
+from manualplan.sim.motion import MotionError, solve_keyframes
+from manualplan.sim.primitives.hinge import Contact, articulation_frames, joint_goal
+from manualplan.sim.primitives.pick_place import (
+    PlaceWay,
+    grasp_option,
+    grasp_poses,
+    lift_frame,
+    pick_frames,
+)
+from manualplan.sim.primitives.press import OVERSHOOT, press_frames
+from manualplan.sim.primitives.turn import knob_frames, knob_target
+from manualplan.sim.world import load_world
 
 
 @dataclass(frozen=True)
 class Probe:
+    """One motion to solve: its label, the keyframes (made on the world as staged), the
+    joint to stage first (name, position) and whether it must succeed."""
+
     label: str
-    target: PoseTarget
-    touching: str          # scoped body name the tool may touch
-    raise_lifts: bool = False
-    required: bool = True  # False: an object set down in a region it may not belong in
-    place: tuple[str, str] | None = None   # (object, region) for a set-down pose
+    frames: Callable[[], list]
+    stage: tuple[object, float] | None = None      # (plant joint, position)
+    required: bool = True
+    place: tuple[str, str] | None = None           # (object, region) for a set-down
 
 
-def grasp_target(X_WG, grasp: Grasp) -> PoseTarget:
-    R = X_WG.rotation().matrix()
-    return PoseTarget(tuple(X_WG.translation()), tuple(R @ np.asarray(grasp.approach)),
-                      fingers_perpendicular_to=None if grasp.yaw_free else tuple(R[:, 2]))
-
-
-def probes(world: World, plant, context,
-           required_places: frozenset[tuple[str, str]] = frozenset()) -> list[Probe]:
-    """The poses to solve. Setting each graspable object down in each region is probed too;
-    only the (object, region) pairs in `required_places` must succeed."""
-    from pydrake.math import RigidTransform
-
-    def frame(ref):
-        return frame_of(plant, ref)
-
-    out = []
+def probes(ex: Executor, required_places: frozenset[tuple[str, str]] = frozenset()) -> list[Probe]:
+    """The motions of the world's manifest; setting each graspable object down in each
+    region is probed too, but only the (object, region) pairs in `required_places` must
+    succeed."""
+    live, station, world = ex.live, ex.station, ex.world
+    out: list[Probe] = []
     for e in world.elements:
-        touching = str(e.body)
         if e.press:
-            X = frame(e.press.point).CalcPoseInWorld(context)
-            out.append(Probe(f"{e.name}: press", PoseTarget(
-                tuple(X.translation()), tuple(X.rotation().matrix() @ e.press.direction)), touching))
+            joint, frame = live.joint(e.press.joint), live.frame(e.press.point)
+            X = station.frame_pose(frame)
+            direction = X.rotation().multiply(np.asarray(e.press.direction, float))
+            depth = (e.press.travel or e.press.threshold) + OVERSHOOT
+            out.append(Probe(f"{e.name}: press", lambda j=joint, X=X, d=direction, depth=depth:
+                             press_frames(j, X.translation(), d, depth)))
         for g in e.grasps:
-            out.append(Probe(f"{e.name}: grasp",
-                             grasp_target(frame(g.frame).CalcPoseInWorld(context), g), touching))
-        for art in (e.hinge, e.lift, e.knob):
-            if art is None:
-                continue
-            if art.handle:
-                out.append(Probe(f"{e.name}: handle", grasp_target(
-                    frame(art.handle.frame).CalcPoseInWorld(context), art.handle), touching))
-            push = getattr(art, "push", None)
-            if push:
-                X = frame(push.frame).CalcPoseInWorld(context)
-                out.append(Probe(f"{e.name}: push", PoseTarget(
-                    tuple(X.translation()), tuple(X.rotation().matrix() @ push.direction)), touching))
-    placements = [(obj, holder, relation, region) for obj in world.elements if obj.grasps
-                  for holder in world.elements for relation, region in holder.places]
+            option = grasp_option(live, e, g)
+            body = live.body(e.body)
+            pose = grasp_poses(station, station.body_pose(body), [option])[0]
+            support = live.support_under(live.position(e))
+            out.append(Probe(f"{e.name}: pick by {g.frame}", lambda p=pose, b=body, s=support:
+                             [*pick_frames(p, b), lift_frame(p, b, s)]))
+        part = e.hinge or e.lift
+        if part is not None:
+            joint = live.joint(part.joint)
+            words = ("open", "close") if e.hinge else ("raise", "lower")
+            for raising, word in ((True, words[0]), (False, words[1])):
+                way = part.handle if raising else (part.push or part.handle)
+                if way is None:
+                    continue
+                vector = way.approach if way is part.handle else way.direction
+                contact = Contact("handle" if way is part.handle else "push",
+                                  live.frame(way.frame), np.asarray(vector, float))
+                start = (part.threshold(False) - 0.05 if raising else
+                         joint_goal(joint, True, part.threshold(True)))
+                start = float(np.clip(start, joint.position_lower_limits()[0],
+                                      joint.position_upper_limits()[0]))
+
+                def frames(joint=joint, raising=raising, part=part, contact=contact, start=start):
+                    stance, rest = articulation_frames(ex.motion, joint, raising,
+                                                       part.threshold(raising), contact, start)
+                    return [stance, *rest]
+                out.append(Probe(f"{e.name}: {word} by its {contact.by}", frames,
+                                 stage=(joint, start)))
+        if e.knob:
+            at = knob_target(station.frame_pose(live.frame(e.knob.handle.frame)),
+                             e.knob.handle.approach)
+            out.append(Probe(f"{e.name}: grasp to turn", lambda at=at: knob_frames(at)))
     seen = set()
-    for obj, holder, relation, region in placements:
-        if (obj.name, region.name) in seen or holder.kind == "support":
-            continue
-        seen.add((obj.name, region.name))
-        grasp = obj.grasps[0]
-        X_OG = frame(grasp.frame).GetFixedPoseInBodyFrame()
-        X_WR = frame(region.frame).CalcPoseInWorld(context)
-        lift = np.array(region.center) + [0, 0, DROP_HEIGHT.get(holder.kind, 0.005)]
-        X_WG = X_WR @ RigidTransform(lift) @ X_OG
-        out.append(Probe(f"{obj.name} {relation} {holder.name}", grasp_target(X_WG, grasp),
-                         str(obj.body), raise_lifts=True,
-                         required=(obj.name, region.name) in required_places,
-                         place=(obj.name, region.name)))
+    for obj in (e for e in world.elements if e.grasps):
+        for holder in world.elements:
+            for relation, region in holder.places:
+                if holder.kind == "support" or (obj.name, region.name) in seen:
+                    continue
+                seen.add((obj.name, region.name))
+                out.append(Probe(f"{obj.name} {relation} {holder.name}",
+                                 lambda o=obj, h=holder, r=region: set_down_frames(ex, o, h, r),
+                                 required=(obj.name, region.name) in required_places,
+                                 place=(obj.name, region.name)))
     return out
+
+
+def set_down_frames(ex: Executor, obj, holder, region) -> list:
+    """The keyframes setting `obj` down in `region` with its first grasp, as the place
+    primitive makes them (from above into a receptacle, level otherwise)."""
+    live, station = ex.live, ex.station
+    option = grasp_option(live, obj, obj.grasps[0])
+    target = live.region(region).center_W()
+    approach = option.approach
+    if approach is None:                                   # round, side-on: straight ahead
+        approach = np.array([np.cos(station.config.robot_base[2]),
+                             np.sin(station.config.robot_base[2]), 0.0])
+    level = approach.copy()
+    level[2] = 0.0
+    level = level / np.linalg.norm(level) if np.linalg.norm(level) > 0.2 else np.array([1.0, 0, 0])
+    from_above = holder.kind == "receptacle"
+    way = PlaceWay(target + option.offset, approach, option.fingers_normal, level, from_above)
+    return way.frames((live.body(obj.body), live.support_of(region)))
 
 
 @dataclass(frozen=True)
 class Outcome:
+    """A probe's result: whether every keyframe and segment solved, how long, and why not."""
+
     probe: Probe
     ok: bool
     solve_time: float
@@ -110,41 +148,38 @@ def check(path: str, required_only: bool = False,
           required_places: Iterable[tuple[str, str]] = ()) -> list[Outcome]:
     """Solve every probe of the world at `path` (or only the required ones); the
     (object name, region name) pairs in `required_places` are required."""
-    world = load_world(path)
-    station = Station(world.directives_yaml(), StationConfig(
-        robot_base=world.robot_base, robot_joints=tuple(world.robot_joints)), world.packages)
-    plant, context = station.plant, station.plant_context
-    ik = IkSolver(station)
-    q0 = plant.GetPositions(context)
-    q_lifted = q0.copy()
-    for e in world.elements:
-        if e.lift:
-            joint = joint_of(plant, e.lift.joint)
-            # As far as a lift drives it: past its threshold by a margin, within its limit.
-            q_lifted[joint.position_start()] = min(e.lift.up_threshold + LIFT_MARGIN,
-                                                   joint.position_upper_limits()[0])
+    ex = Executor(load_world(path))
+    plant, context = ex.station.plant, ex.station.plant_context
+    start = plant.GetPositions(context).copy()
     outcomes = []
-    for probe in probes(world, plant, context, frozenset(required_places)):
+    for probe in probes(ex, frozenset(required_places)):
         if required_only and not probe.required:
             continue
-        model, _, name = probe.touching.partition("::")
-        body = plant.GetBodyByName(name, plant.GetModelInstanceByName(model))
-        seed = q_lifted if probe.raise_lifts else q0
-        result = ik.solve_placing_base(probe.target, seed, base_heading(station, seed, probe.target),
-                                       touching=(body,))
-        outcomes.append(Outcome(probe, result.ok, result.solve_time, result.message))
+        q = start.copy()
+        if probe.stage is not None:
+            joint, value = probe.stage
+            q[joint.position_start()] = value
+        plant.SetPositions(context, q)
+        started = time.perf_counter()
+        try:
+            solve_keyframes(ex.motion, probe.frames())
+            ok, message = True, ""
+        except MotionError as e:
+            ok, message = False, str(e)
+        outcomes.append(Outcome(probe, ok, time.perf_counter() - started, message))
+    plant.SetPositions(context, start)
     return outcomes
 
 
 def report(path: str) -> bool:
-    """Print the outcomes; whether every required pose (outside *unreachable* worlds) solved."""
+    """Print the outcomes; whether every required motion (outside *unreachable* worlds)
+    solved."""
     print(f"== {path}")
     all_ok = True
     for o in check(path):
         all_ok &= o.ok or not o.probe.required or "unreachable" in Path(path).stem
         status = "OK  " if o.ok else ("FAIL" if o.probe.required else "no  ")
-        print(f"  {status} {o.solve_time * 1000:7.0f} ms  z={o.probe.target.position[2]:.2f}  "
-              f"{o.probe.label}  {o.message[:80]}")
+        print(f"  {status} {o.solve_time * 1000:7.0f} ms  {o.probe.label}  {o.message[:100]}")
     return all_ok
 
 

@@ -67,6 +67,8 @@ def test_pick_lifts_the_cup_and_place_sets_it_down_in_the_region(pick_world):
     assert picked.effect.measured["rise_m"] > 0.03
     assert picked.effect.measured["slip_in_gripper_m"] < 0.02
     assert picked.effect.measured["grasp"] == "cup::side_grasp"        # the one it has
+    # The grip is limited to about the PR2 gripper's 80 N, not whatever the PD error gives.
+    assert 60 <= picked.effect.measured["grip_force_n"] <= 90
     assert placed.status is Status.DONE, placed.reason
     m = placed.effect.measured
     assert m["in_region"] and m["released"] and m["tilt_deg"] < 15
@@ -76,8 +78,8 @@ def test_pick_lifts_the_cup_and_place_sets_it_down_in_the_region(pick_world):
     assert region.contains(ex.live.position(ex.world.element("cup")))
 
 
-def test_close_the_open_tank_cover_by_pushing_it():
-    ex = executor_for("coffee_maker")
+def test_close_the_open_tank_cover_by_pushing_it(lift_world):
+    ex = lift_world              # its cover starts open (a test world may stage a state)
     cover = ex.world.element("Hot Water Tank cover").hinge
     closed = only(ex.run(plan_of(step("close", "cover", ["Hot", "Water", "Tank"]))))
     assert closed.status is Status.DONE, closed.reason

@@ -109,7 +109,8 @@ def test_a_part_with_no_handle_is_not_opened_by_its_push_point():
     report = ex.run(plan_of(step("close", "cover", ["tank"], id="1"),
                             step("open", "cover", ["tank"], id="2")))
     closed, opened = report.steps
-    assert closed.status is Status.DONE and "already" in closed.reason
+    assert closed.status is Status.ALREADY and closed.reason.startswith("already closed")
+    assert closed.sim_time == 0
     assert opened.status is Status.SKIPPED
     assert "no handle" in opened.reason and "Hot Water Tank cover" in opened.reason
     assert opened.sim_time == 0 and report.ok

@@ -30,7 +30,7 @@ def text1_report(tmp_path_factory):
 def test_text1_runs_every_step_to_done(text1_report):
     code, report = text1_report
     assert code == 0
-    assert report["schema"] == "manualplan.sim-report/1"
+    assert report["schema"] == "manualplan.sim-report/2"
     assert report["ok"] is True
     assert [(s["id"], s["kind"], s["status"]) for s in report["steps"]] == [
         ("1.1", "press", "done"), ("2.0", "pick", "done"),
@@ -52,3 +52,16 @@ def test_text1_effects_are_measured(text1_report):
     # Beneath the spout: the manifest's region is 3 cm across.
     assert place["measured"]["error_m"] < 0.025
     assert report["ik"]["poses"] > 0
+
+
+def test_text1_effects_still_hold_at_the_end(text1_report):
+    _, report = text1_report
+    place = report["steps"][2]
+    (rests,) = place["lasting"]
+    assert rests["holds"] and "broken_by" not in rests
+    assert rests["condition"] == "the cup stays in beneath_spout, upright, let go"
+    # The pick's "held" is superseded by the place of the same cup.
+    assert report["steps"][1]["lasting"][0]["superseded_by"] == "2.1"
+    final = {e["element"]: e["state"] for e in report["final_state"]}
+    assert final["cup"].startswith("in beneath_spout")
+    assert final["Lock/Unlock key"] == final["Push key"] == "released"

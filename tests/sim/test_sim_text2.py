@@ -1,8 +1,9 @@
 """Acceptance: Text 2 ("how to operate" a coffee maker) on worlds/coffee_maker.yaml.
 
 The steps a PR2 can do are done (lift the front facing, place the K-Cup into the housing,
-lower the facing, press the water marking button, close the tank cover, place the cup on
-the drip tray, press BREWNOW); the rest are skipped with their reasons: placing the brewer
+lower the facing, press the water marking button, which opens the tank by itself, close the
+tank cover, place the cup on the drip tray, press BREWNOW), and every effect still holds at
+the end of the plan; the rest are skipped with their reasons: placing the brewer
 (fixed here), the protective sheet (named in the manifest as not modelled), plugging in and
 filling with water (no primitive). An object the world does not have is still an error.
 """
@@ -80,3 +81,26 @@ def test_text2_effects_are_measured(text2_report):
     for press in ("6.1", "10.1"):
         m = by_id[press]["effect"]["measured"]
         assert m["peak_travel_m"][0] >= m["threshold_m"]
+
+
+def test_the_water_marking_button_opens_the_tank_by_itself(text2_report):
+    # Not staged: the cover starts closed, and the press releases it (the world's cause).
+    _, report = text2_report
+    by_id = {s["id"]: s for s in report["steps"]}
+    caused = by_id["6.1"]["effect"]["measured"]["caused"]["Hot Water Tank cover"]
+    assert caused["start"] <= 0.05 and caused["final"] >= caused["threshold"]
+    assert "by itself" in by_id["6.1"]["effect"]["message"]
+    (opened,) = by_id["6.1"]["lasting"]
+    assert opened["superseded_by"] == "8.1"           # the cover is closed by step 8
+    assert by_id["8.1"]["effect"]["measured"]["start"] >= 0.6
+
+
+def test_text2_effects_all_hold_at_the_end(text2_report):
+    _, report = text2_report
+    broken = [(s["id"], held["found"]) for s in report["steps"] for held in s["lasting"]
+              if not held["holds"]]
+    assert not broken
+    final = {e["element"]: e["state"] for e in report["final_state"]}
+    assert final["front facing"] == "down" and final["Hot Water Tank cover"] == "closed"
+    assert final["K-Cup"].startswith("in kcup_housing")
+    assert final["coffee cup"].startswith("in dispense_area")

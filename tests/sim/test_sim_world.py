@@ -110,15 +110,19 @@ def shared_drake_models() -> Path | None:
     return path if (path / "pr2_description" / "urdf" / "pr2_simplified.urdf").is_file() else None
 
 
-# Where the acceptance texts set objects down (Text 1 step 2, Text 2 steps 4 and 9).
+# Where the acceptance texts set objects down (Text 1 step 2, Text 2 steps 4 and 9, the
+# microwave's scenario step 2).
 PLACES = {"thermos_pot": [("cup", "beneath_spout")],
-          "coffee_maker": [("K-Cup", "kcup_housing"), ("coffee cup", "dispense_area")]}
+          "coffee_maker": [("K-Cup", "kcup_housing"), ("coffee cup", "dispense_area")],
+          "microwave": [("cup", "microwave_cavity")]}
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("world_name", ["thermos_pot", "coffee_maker", "microwave",
                                         "test_unreachable"])
-def test_every_affordance_is_within_the_pr2s_reach(world_name, monkeypatch):
+def test_every_motion_of_the_manifest_is_within_the_pr2s_reach(world_name, monkeypatch):
+    # Every pose along each motion, and every segment collision-checked (check_reach solves
+    # the primitives' own keyframes), not just the start poses.
     drake_models = shared_drake_models()
     if drake_models is None:
         pytest.skip("no local drake_models with the PR2 (../shared/drake_models)")

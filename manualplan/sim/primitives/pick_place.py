@@ -136,31 +136,40 @@ def grasp_poses(station, start, grasps: list[GraspOption]) -> list[GraspPose]:
     return poses
 
 
+def grasp_target(pose: GraspPose, **offsets) -> PoseTarget:
+    """The tool pose for a grasp (moved `back` against its approach and `up`)."""
+    return side_grasp(pose.point, pose.approach, fingers_normal=pose.fingers_normal, **offsets)
+
+
+def pick_frames(pose: GraspPose, body, lift: float = LIFT) -> list[Keyframe]:
+    """The keyframes up to the grasp: to the pre-grasp (the base placed so the lift is in
+    reach too), onto the object, close."""
+    return [Keyframe("pre-grasp", grasp_target(pose, back=PRE_GRASP), GRIPPER_OPEN,
+                     move_base=True, base_for=grasp_target(pose, up=lift), touching=(body,)),
+            Keyframe("grasp", grasp_target(pose), touching=(body,)),
+            Keyframe("close", gripper=GRIPPER_CLOSED, duration=0.8)]
+
+
+def lift_frame(pose: GraspPose, body, support, lift: float = LIFT) -> Keyframe:
+    """Straight up by `lift` m, off `support`."""
+    return Keyframe("lift", grasp_target(pose, up=lift), touching=(body, support), careful=True)
+
+
 def _pick(ctx, body, grasps, lift, container, support) -> Effect:
     station = ctx.station
     start = station.body_pose(body)
 
-    def at(pose: GraspPose, **offsets):
-        return side_grasp(pose.point, pose.approach, fingers_normal=pose.fingers_normal,
-                          **offsets)
-
-    def approach_frames(pose: GraspPose):
-        return [Keyframe("pre-grasp", at(pose, back=PRE_GRASP), GRIPPER_OPEN, move_base=True,
-                         base_for=at(pose, up=lift), touching=(body,)),
-                Keyframe("grasp", at(pose), touching=(body,)),
-                Keyframe("close", gripper=GRIPPER_CLOSED, duration=0.8)]
-
     # The pre-grasp, grasp and lift poses of the chosen grasp all solve, clear of the world
     # but for the object itself (IK's minimum distance), before the robot moves.
     try:
-        pose, knots = first_reachable(ctx, grasp_poses(station, start, grasps), approach_frames)
+        pose, knots = first_reachable(ctx, grasp_poses(station, start, grasps),
+                                      lambda pose: pick_frames(pose, body, lift))
     except MotionError as e:
         return unreachable(e, grasps_tried=[g.label for g in grasps])
     play_knots(ctx, knots)
     held_offset = station.tool_pose().inverse().multiply(station.body_pose(body).translation())
     ctx.checks.hold(body)
-    run_keyframes(ctx, [Keyframe("lift", at(pose, up=lift), touching=(body, support),
-                                 careful=True)])
+    run_keyframes(ctx, [lift_frame(pose, body, support, lift)])
     station.settle(0.2)
     end = station.body_pose(body).translation()
     rise = end[2] - start.translation()[2]
@@ -181,6 +190,46 @@ def _pick(ctx, body, grasps, lift, container, support) -> Effect:
            "slipped in the gripper" if slip >= SLIP else
            "not held by the gripper" if not held else "still inside its container")
     return Effect(False, measured, f"pick failed: {why}")
+
+
+@dataclass(frozen=True)
+class PlaceWay:
+    """How a held object goes in to be set down: the tool's pose over the target
+    (`tool_target`, `approach`, `fingers_normal`), the level direction it comes in along,
+    and whether from above (into a receptacle) or level (onto a surface)."""
+
+    tool_target: np.ndarray
+    approach: np.ndarray
+    fingers_normal: np.ndarray | None
+    level: np.ndarray
+    from_above: bool
+
+    @property
+    def clearance(self) -> float:
+        """m above the set-down height the object comes in at."""
+        return 0.06 if self.from_above else 0.015
+
+    @property
+    def back(self) -> float:
+        """m in front of the target the approach starts."""
+        return INTO_APPROACH if self.from_above else PRE_GRASP
+
+    def at(self, back: float = 0.0, up: float = 0.0, shift=np.zeros(3)) -> PoseTarget:
+        """The tool pose `back` m before the target, `up` m above it, moved by `shift`."""
+        # Back off level (not along a tilted approach), so the carried object comes in
+        # from in front of the appliance rather than through its top.
+        return side_grasp(self.tool_target + shift - back * self.level, self.approach,
+                          fingers_normal=self.fingers_normal, up=up)
+
+    def frames(self, touching: tuple) -> list[Keyframe]:
+        """Before the target (the base placed for all of it), over it, down onto it."""
+        up = self.clearance
+        return [Keyframe("before the target", self.at(back=self.back, up=up), move_base=True,
+                         base_for=(self.at(up=up), self.at(up=SET_DOWN)), touching=touching,
+                         careful=True),
+                Keyframe("over the target" if self.from_above else "slide in", self.at(up=up),
+                         touching=touching, careful=True),
+                Keyframe("lower", self.at(up=SET_DOWN), touching=touching, careful=True)]
 
 
 def place(ctx: MotionContext, body, target, region, *, from_above: bool = False,
@@ -207,21 +256,10 @@ def _place(ctx, body, target, region, from_above, near, upright_deg) -> Effect:
     level = (level / np.linalg.norm(level) if np.linalg.norm(level) > 0.2
              else horizontal_approach(station, tool_target))
 
-    def at(back=0.0, up=0.0, shift=np.zeros(3)):
-        # Back off level (not along a tilted approach), so the carried object comes in
-        # from in front of the appliance rather than through its top.
-        return side_grasp(tool_target + shift - back * level, approach,
-                          fingers_normal=fingers_normal, up=up)
-
-    clearance = 0.06 if from_above else 0.015
-    back = INTO_APPROACH if from_above else PRE_GRASP
+    way = PlaceWay(tool_target, approach, fingers_normal, level, from_above)
+    at, clearance, back = way.at, way.clearance, way.back
     touching = (body, *near)
-    run_keyframes(ctx, [
-        Keyframe("before the target", at(back=back, up=clearance), move_base=True,
-                 base_for=(at(up=clearance), at(up=SET_DOWN)), touching=touching, careful=True),
-        Keyframe("over the target" if from_above else "slide in", at(up=clearance),
-                 touching=touching, careful=True),
-    ])
+    run_keyframes(ctx, way.frames(touching)[:2])
     # Measured correction: the arm's tracking error and the grasp's give shift the object by
     # a centimetre or two; move the tool by what the object still misses before lowering.
     shift = np.zeros(3)

@@ -27,6 +27,23 @@ def fingertip_target(point, direction, depth: float, tilt: float = 0.08) -> Pose
                       tool_point=(FINGERTIP_FRONT, 0.0, 0.0))
 
 
+def press_frames(joint, point, direction, depth: float, first: bool = True) -> list[Keyframe]:
+    """The keyframes of one press at `point` (world) along `direction`, the fingertips
+    `depth` m in: to the standoff (`first`: with the base placed for the press), in, hold,
+    back out to the standoff."""
+    standoff = fingertip_target(point, direction, -STANDOFF)
+    pressed = fingertip_target(point, direction, depth)
+    # Pressed in, the fingertips meet the button and the face around it.
+    touching = (joint.child_body(), joint.parent_body())
+    frames = [Keyframe("press", pressed, duration=0.5, touching=touching),
+              Keyframe("hold", gripper=GRIPPER_CLOSED, duration=0.15),
+              Keyframe("back off", standoff, duration=0.4)]
+    if first:
+        frames.insert(0, Keyframe("before the button", standoff, GRIPPER_CLOSED,
+                                  move_base=True, base_for=pressed, touching=touching))
+    return frames
+
+
 def press(ctx: MotionContext, joint, point_frame, direction_in_frame, threshold: float,
           release: float, times: int = 1, travel: float | None = None) -> Effect:
     """Press the button on prismatic `joint` at `point_frame` `times` times."""
@@ -51,16 +68,7 @@ def _press(ctx, joint, point_frame, direction_in_frame, threshold, release, time
         def watch(s, peak=peak):
             peak[0] = max(peak[0], s.joint_position(joint.name(), joint.model_instance()))
 
-        standoff = fingertip_target(point, direction, -STANDOFF)
-        pressed = fingertip_target(point, direction, depth)
-        # Pressed in, the fingertips meet the button and the face around it.
-        touching = (joint.child_body(), joint.parent_body())
-        frames = [Keyframe("press", pressed, duration=0.5, touching=touching),
-                  Keyframe("hold", gripper=GRIPPER_CLOSED, duration=0.15),
-                  Keyframe("back off", standoff, duration=0.4)]
-        if k == 0:
-            frames.insert(0, Keyframe("before the button", standoff, GRIPPER_CLOSED,
-                                      move_base=True, base_for=pressed, touching=touching))
+        frames = press_frames(joint, point, direction, depth, first=k == 0)
         run_keyframes(ctx, frames, monitor=watch)
         station.settle(0.1, monitor=watch)
         peaks.append(peak[0] - rest)

@@ -20,6 +20,25 @@ QUARTER_TURN = np.pi / 2
 HOLD_TOLERANCE = 0.15    # rad a turned knob may drift and still count as left where turned
 
 
+def knob_target(X, approach_F):
+    """The tool pose on a knob's grasp frame at pose `X` (approach `approach_F` in it), as a
+    function of how far `back` along the approach."""
+    R = X.rotation().matrix()
+    approach = R @ (np.asarray(approach_F, float) / np.linalg.norm(approach_F))
+
+    def at(back: float = 0.0) -> PoseTarget:
+        return PoseTarget(tuple(X.translation() - back * approach), approach=tuple(approach),
+                          fingers_perpendicular_to=tuple(R[:, 2]))
+    return at
+
+
+def knob_frames(at) -> list[Keyframe]:
+    """Before the knob (the base placed for the grasp), onto it (open)."""
+    return [Keyframe("before the knob", at(STANDOFF), GRIPPER_OPEN, move_base=True,
+                     base_for=at()),
+            Keyframe("grasp the knob", at())]
+
+
 def turn(ctx: MotionContext, joint, handle, angle: float) -> Effect:
     """Turn the knob on revolute `joint` by `angle` rad; `handle` = (grasp frame, approach in
     that frame). The wrist roll axis is the tool's x axis, so rolling the wrist turns the
@@ -31,18 +50,11 @@ def _turn(ctx, joint, handle, angle) -> Effect:
     station = ctx.station
     frame, approach_F = handle
     X = station.frame_pose(frame)
-    R = X.rotation().matrix()
-    approach = R @ (approach_F / np.linalg.norm(approach_F))
-
-    def at(back=0.0):
-        return PoseTarget(tuple(X.translation() - back * approach), approach=tuple(approach),
-                          fingers_perpendicular_to=tuple(R[:, 2]))
-
+    at = knob_target(X, approach_F)
     read = lambda: station.joint_position(joint.name(), joint.model_instance())  # noqa: E731
     start = read()
     run_keyframes(ctx, [
-        Keyframe("before the knob", at(STANDOFF), GRIPPER_OPEN, move_base=True, base_for=at()),
-        Keyframe("grasp the knob", at()),
+        *knob_frames(at),
         Keyframe("close on the knob", gripper=GRIPPER_CLOSED, duration=0.6),
         Keyframe("turn", gripper=GRIPPER_CLOSED, duration=max(0.6, abs(angle) / 1.0),
                  joint_offsets=(("r_wrist_roll_joint", angle),)),
@@ -52,7 +64,8 @@ def _turn(ctx, joint, handle, angle) -> Effect:
     run_keyframes(ctx, [Keyframe("back off", at(STANDOFF))])
     measured = {"start": rounded(start), "turned": rounded(turned), "requested": rounded(angle)}
     # The knob turns the opposite way when its axis points against the tool's x axis.
-    sign = np.sign(float(np.dot(approach, R @ joint.revolute_axis()))) or 1.0
+    R = X.rotation().matrix()
+    sign = np.sign(float(np.dot(at().approach, R @ joint.revolute_axis()))) or 1.0
     achieved = sign * turned
     if achieved * np.sign(angle) >= ACHIEVED * abs(angle):
         return Effect(True, measured, f"knob turned {np.degrees(abs(turned)):.0f} deg "

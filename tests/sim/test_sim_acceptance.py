@@ -1,0 +1,60 @@
+"""Acceptance: one manual per shipped world (`tests/data/acceptance/<world>.txt`), compiled by
+the pipeline and run end to end at the defaults (dt 5 ms, hydroelastic with fallback): every
+step done, and every effect still holding at the end of the plan.
+
+The full time step × contact model matrix is `benchmarks/acceptance_matrix.py` (slow).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from manualplan.plan.pipeline import compile_file
+from manualplan.sim.report import Status
+from tests.sim.support import executor_for
+from tests.support import DATA
+
+pytestmark = pytest.mark.pr2
+
+# What each scenario leaves, element → the state the report's final_state must give.
+FINAL = {
+    "microwave": {"door": "open", "timer knob": "at", "start button": "released",
+                  "cup": "in counter_top"},
+    "thermos_pot": {"lid": "closed", "Lock/Unlock key": "released", "cup": "in beneath_spout",
+                    "Push key": "released"},
+    "coffee_maker": {"Hot Water Tank cover": "open", "front facing": "up",
+                     "coffee cup": "in dispense_area", "K-Cup": "in counter_top",
+                     "BREWNOW button": "released"},
+}
+
+
+@pytest.fixture(scope="module", params=sorted(FINAL))
+def scenario(request):
+    world = request.param
+    plan = compile_file(str(DATA / "acceptance" / f"{world}.txt")).plan
+    return world, plan, executor_for(world).run(plan)
+
+
+def test_every_step_is_done_and_every_effect_still_holds_at_the_end(scenario):
+    world, plan, report = scenario
+    problems = [(s.id, s.status.value, s.reason) for s in report.steps
+                if s.status is not Status.DONE
+                and not (s.status is Status.ALREADY and s.implied)]
+    assert not problems, problems
+    assert report.ok
+    assert len(report.steps) == len(plan.steps) >= 6
+    for s in report.steps:
+        for held in s.lasting:
+            assert held.holds and held.broken_by is None, (s.id, held)
+    # Every step that leaves something had it checked, to the end or until superseded.
+    kinds_that_last = {"open", "close", "lift", "lower", "place", "insert", "turn"}
+    for s in report.steps:
+        if s.kind in kinds_that_last:
+            assert s.lasting, s.id
+
+
+def test_the_report_gives_where_everything_touched_ended(scenario):
+    world, _, report = scenario
+    final = {e.element: e.state for e in report.final_state}
+    for element, state in FINAL[world].items():
+        assert final[element].startswith(state), (element, final[element])
