@@ -101,7 +101,10 @@ def probes(ex: Executor, required_places: frozenset[tuple[str, str]] = frozenset
         if e.knob:
             at = knob_target(station.frame_pose(live.frame(e.knob.handle.frame)),
                              e.knob.handle.approach)
-            out.append(Probe(f"{e.name}: grasp to turn", lambda at=at: knob_frames(at)))
+            joint = live.joint(e.knob.joint)
+            touching = (joint.child_body(), joint.parent_body())
+            out.append(Probe(f"{e.name}: grasp to turn",
+                             lambda at=at, t=touching: knob_frames(at, t)))
     seen = set()
     for obj in (e for e in world.elements if e.grasps):
         for holder in world.elements:

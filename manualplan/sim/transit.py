@@ -136,18 +136,15 @@ class CollisionChecks:
     def collision(self, a: np.ndarray, b: np.ndarray, exempt: tuple = ()) -> Collision | None:
         """Where the straight joint-space segment between postures `a` and `b` first
         collides (touching only `exempt` is allowed), or None when it is free."""
-        self._restore(exempt)
-        try:
-            qa, qb = self.configuration(a), self.configuration(b)
-            if self.checker.CheckEdgeCollisionFree(qa, qb):
-                return None
-            measure = self.checker.MeasureEdgeCollisionFree(qa, qb)
-            fraction = measure.alpha_or(-1.0) if measure.partially_free() else 0.0
-            step = EDGE_STEP / max(measure.distance(), 1e-9)
-            at = self.checker.InterpolateBetweenConfigurations(qa, qb, min(1.0, fraction + step))
-            return self._at(at, max(fraction, 0.0))
-        finally:
-            self._restore()
+        self._restore(exempt)         # (kept until another set is asked for: setting costs)
+        qa, qb = self.configuration(a), self.configuration(b)
+        if self.checker.CheckEdgeCollisionFree(qa, qb):
+            return None
+        measure = self.checker.MeasureEdgeCollisionFree(qa, qb)
+        fraction = measure.alpha_or(-1.0) if measure.partially_free() else 0.0
+        step = EDGE_STEP / max(measure.distance(), 1e-9)
+        at = self.checker.InterpolateBetweenConfigurations(qa, qb, min(1.0, fraction + step))
+        return self._at(at, max(fraction, 0.0))
 
     def _at(self, q: np.ndarray, fraction: float) -> Collision:
         clearance = self.checker.CalcRobotClearance(q, 0.05)

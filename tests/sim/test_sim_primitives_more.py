@@ -116,3 +116,21 @@ def test_a_part_with_no_handle_is_not_opened_by_its_push_point():
     assert opened.sim_time == 0 and report.ok
     cover = ex.world.element("Hot Water Tank cover").hinge
     assert ex.station.joint_position(cover.joint.name) <= cover.closed_threshold
+
+
+def test_an_effect_a_later_step_undoes_is_reported_undone_by_that_step():
+    # The cup set down on the closed lid, then the lid opened: the opening acts on the lid,
+    # the cup slides off, and the place is undone by step 2 (not reported done).
+    ex = executor_for("test_undone")
+    report = ex.run(plan_of(step("place", "cup", location=("on", "lid"), id="1"),
+                            step("open", "lid", id="2")))
+    placed, opened = report.steps
+    assert opened.status is Status.DONE, opened.reason
+    assert placed.effect.ok and placed.effect.measured["in_region"]     # it was set down
+    assert placed.status is Status.UNDONE and placed.undone_by == "2"
+    assert placed.reason.startswith("undone by step 2: the cup is out of lid_top")
+    (rests,) = placed.lasting
+    assert rests.broken_by == "2" and not rests.holds
+    assert not report.ok
+    final = {e.element: e.state for e in report.final_state}
+    assert final["lid"] == "open" and not final["cup"].startswith("in lid_top")

@@ -40,6 +40,7 @@ WAYPOINT_STEP = 0.12     # rad between path waypoints
 PUSH_DEPTH = 0.012       # m the fingertips lead the surface they push
 STANDOFF = 0.06
 BACK_OFF = 0.10          # m the gripper backs off along its approach when done
+BACKING_OFF = "back off"
 SPEED = 0.5              # rad/s along the path
 PUSH_TILT = 1.2          # rad the gripper may point away from the push direction
 LET_GO_PUSH = 0.015      # m further along the path while the fingers open
@@ -126,15 +127,19 @@ def _articulate(ctx, joint, raising, threshold, contact: Contact) -> Effect:
 
     stance, frames = articulation_frames(ctx, joint, raising, threshold, contact, start)
     knots = solve_keyframes(ctx, [stance, *frames])   # all reachable before anything moves
-    play_knots(ctx, knots[:1], monitor=watch)          # the stance move: one knot
+    # The stance move (with the transit's via postures before it), the path, then backing
+    # off, solved again from where the part ended (the checks see the part where it is).
+    stanced = next(i for i, k in enumerate(knots) if k.converge) + 1
+    play_knots(ctx, knots[:stanced], monitor=watch)
     if abs(read() - start) < REPLAN:
-        play_knots(ctx, knots[1:], monitor=watch)
+        play_knots(ctx, [k for k in knots[stanced:] if k.name != BACKING_OFF], monitor=watch)
     else:
         # The stance move brushed the part (an arm coming out from under a raised facing):
         # plan the contact and the path again from where the part is now.
         _, frames = articulation_frames(ctx, joint, raising, threshold, contact, read())
-        run_keyframes(ctx, frames, monitor=watch)
+        run_keyframes(ctx, frames[:-1], monitor=watch)
     station.settle(0.3, monitor=watch)
+    run_keyframes(ctx, frames[-1:], monitor=watch)
     final = read()
     measured = {"start": rounded(start), "final": rounded(final),
                 "extreme": rounded(extreme[0]), "threshold": threshold,
@@ -147,16 +152,18 @@ def _articulate(ctx, joint, raising, threshold, contact: Contact) -> Effect:
 
 
 def articulation_frames(ctx, joint, raising, threshold, contact: Contact, start):
-    """(the stance keyframe before the handle or push point, the keyframes after it) for
-    moving `joint` from `start` past `threshold`."""
+    """(the stance keyframe before the handle or push point, the keyframes after it, ending
+    with backing off) for moving `joint` from `start` past `threshold`."""
     goal = joint_goal(joint, raising, threshold)
     steps = max(2, int(np.ceil(abs(goal - start) / WAYPOINT_STEP)))
     values = np.linspace(start, goal, steps + 1)
     frame, vector, use_handle = contact.frame, contact.vector, contact.by == "handle"
     poses = [frame_pose_at(ctx, frame, joint, v) for v in values]
     segment = abs(values[1] - values[0]) / SPEED
-    # The gripper works on the moving part, next to the appliance it hangs on.
+    # The gripper works on the moving part, next to the appliance it hangs on; backing off
+    # (the last keyframe) starts on the part alone and keeps clear of the appliance.
     touching = (joint.child_body(), joint.parent_body())
+    moving = (joint.child_body(),)
 
     if use_handle:
         def at(X, back=0.0, tolerance=0.1):
@@ -184,11 +191,10 @@ def articulation_frames(ctx, joint, raising, threshold, contact: Contact, start)
         away = np.asarray(pressing.position) - BACK_OFF * np.asarray(pressing.approach)
         back_off = replace(pressing, position=tuple(away), approach_tolerance=0.6,
                            fingers_perpendicular_to=None, position_tolerance=0.025)
-        # Backing off touches nothing: the transit after it starts clear of the appliance.
         frames += [Keyframe("hold", duration=0.3),
                    Keyframe("let go", pressing, gripper=GRIPPER_OPEN, duration=0.8,
                             touching=touching),
-                   Keyframe("back off", back_off)]
+                   Keyframe(BACKING_OFF, back_off, touching=moving)]
     else:
         def at(X, depth=PUSH_DEPTH):
             # The fingertips push along the path; the gripper may point up to PUSH_TILT off
@@ -202,7 +208,7 @@ def articulation_frames(ctx, joint, raising, threshold, contact: Contact, start)
         frames += [Keyframe(f"push to {v:.2f}", at(X), duration=segment, touching=touching)
                    for v, X in zip(values[1:], poses[1:])]
         back_off = replace(at(poses[-1], -BACK_OFF), position_tolerance=0.025)
-        frames += [Keyframe("back off", back_off)]
+        frames += [Keyframe(BACKING_OFF, back_off, touching=moving)]
     return stance, frames
 
 

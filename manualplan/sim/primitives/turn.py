@@ -32,11 +32,12 @@ def knob_target(X, approach_F):
     return at
 
 
-def knob_frames(at) -> list[Keyframe]:
-    """Before the knob (the base placed for the grasp), onto it (open)."""
+def knob_frames(at, touching: tuple = ()) -> list[Keyframe]:
+    """Before the knob (the base placed for the grasp), onto it (open); on the knob the
+    fingers may touch `touching` (the knob and the panel it sits in)."""
     return [Keyframe("before the knob", at(STANDOFF), GRIPPER_OPEN, move_base=True,
-                     base_for=at()),
-            Keyframe("grasp the knob", at())]
+                     base_for=at(), touching=touching),
+            Keyframe("grasp the knob", at(), touching=touching)]
 
 
 def turn(ctx: MotionContext, joint, handle, angle: float) -> Effect:
@@ -53,15 +54,16 @@ def _turn(ctx, joint, handle, angle) -> Effect:
     at = knob_target(X, approach_F)
     read = lambda: station.joint_position(joint.name(), joint.model_instance())  # noqa: E731
     start = read()
+    touching = (joint.child_body(), joint.parent_body())
     run_keyframes(ctx, [
-        *knob_frames(at),
+        *knob_frames(at, touching),
         Keyframe("close on the knob", gripper=GRIPPER_CLOSED, duration=0.6),
         Keyframe("turn", gripper=GRIPPER_CLOSED, duration=max(0.6, abs(angle) / 1.0),
-                 joint_offsets=(("r_wrist_roll_joint", angle),)),
+                 joint_offsets=(("r_wrist_roll_joint", angle),), touching=touching),
         Keyframe("let go", gripper=GRIPPER_OPEN, duration=0.5),
+        Keyframe("back off", at(STANDOFF)),
     ])
-    turned = read() - start
-    run_keyframes(ctx, [Keyframe("back off", at(STANDOFF))])
+    turned = read() - start       # the knob stays where it was left (its joint is damped)
     measured = {"start": rounded(start), "turned": rounded(turned), "requested": rounded(angle)}
     # The knob turns the opposite way when its axis points against the tool's x axis.
     R = X.rotation().matrix()
