@@ -4,9 +4,10 @@ IK time per pose.
     OMP_NUM_THREADS=1 MANUALPLAN_DRAKE_MODELS=../shared/drake_models \\
         .venv/bin/python benchmarks/bench_sim.py [--only text1,press] [--no-peer]
 
-Real-time factor = simulated seconds / wall seconds for the whole step (IK, trajectory
-building, physics); "physics RTF" leaves the IK time out. Targets: RTF >= 1 at the defaults
-(aim 2), IK < 30 ms per pose.
+Real-time factor = simulated seconds / wall seconds for the whole step (IK, collision
+checks, trajectory building, physics); "physics RTF" leaves the IK time out; "CPU RTF" divides
+by the process's CPU seconds instead, which a machine shared with other jobs does not
+inflate. Targets: RTF >= 1 at the defaults (aim 2), IK p90 < 30 ms per pose.
 
 The peer, measured in the same run on the same scenario, is Drake's default plant settings
 (time step 1e-3 s, hydroelastic with fallback; SAP kept because the PR2's gripper couplers
@@ -74,12 +75,17 @@ class Run:
     statuses: str
     sim_s: float
     wall_s: float
+    cpu_s: float
     ik_s: float
     ik_ms: list[float]
 
     @property
     def rtf(self) -> float:
         return self.sim_s / self.wall_s if self.wall_s else 0.0
+
+    @property
+    def cpu_rtf(self) -> float:
+        return self.sim_s / self.cpu_s if self.cpu_s else 0.0
 
     @property
     def physics_rtf(self) -> float:
@@ -91,12 +97,12 @@ def run(name: str, config: StationConfig, label: str) -> Run:
     world = shipped_worlds().get(world_name) or ROOT / "tests/data/worlds" / f"{world_name}.yaml"
     executor = Executor(load_world(world), config)
     plan = make_plan()
-    started = time.perf_counter()
+    started, cpu = time.perf_counter(), time.process_time()
     report = executor.run(plan)
-    wall = time.perf_counter() - started
+    wall, cpu = time.perf_counter() - started, time.process_time() - cpu
     ik = list(executor.motion.ik_times)
     return Run(name, label, report.ok, ",".join(s.status.value for s in report.steps),
-               report.sim_time, wall, sum(ik), [1000 * t for t in ik])
+               report.sim_time, wall, cpu, sum(ik), [1000 * t for t in ik])
 
 
 def main(argv=None) -> int:
@@ -113,16 +119,17 @@ def main(argv=None) -> int:
         if not args.no_peer:
             rows.append(run(name, PEER, f"peer dt={PEER.time_step:g}"))
     print(f"{'scenario':<11} {'settings':<16} {'ok':<5} {'sim s':>6} {'wall s':>7} {'RTF':>6} "
-          f"{'phys RTF':>8} {'IK ms/pose':>10}  statuses")
+          f"{'phys RTF':>8} {'CPU RTF':>7} {'IK ms/pose':>10}  statuses")
     for r in rows:
         ik = f"{statistics.mean(r.ik_ms):.1f}" if r.ik_ms else "-"
         print(f"{r.scenario:<11} {r.settings:<16} {str(r.ok):<5} {r.sim_s:6.2f} {r.wall_s:7.2f} "
-              f"{r.rtf:6.2f} {r.physics_rtf:8.2f} {ik:>10}  {r.statuses}")
+              f"{r.rtf:6.2f} {r.physics_rtf:8.2f} {r.cpu_rtf:7.2f} {ik:>10}  {r.statuses}")
     if not args.no_peer:
         print("\nratios ours / peer (same scenario, same run):")
         for ours, peer in zip(rows[::2], rows[1::2]):
             print(f"  {ours.scenario:<11} RTF x{ours.rtf / max(peer.rtf, 1e-9):.2f}, "
-                  f"physics RTF x{ours.physics_rtf / max(peer.physics_rtf, 1e-9):.2f}")
+                  f"physics RTF x{ours.physics_rtf / max(peer.physics_rtf, 1e-9):.2f}, "
+                  f"CPU RTF x{ours.cpu_rtf / max(peer.cpu_rtf, 1e-9):.2f}")
     if ik_all:
         ik_sorted = sorted(ik_all)
         print(f"\nIK per pose (ours, {len(ik_all)} solves incl. retries and base placement): "

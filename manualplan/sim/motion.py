@@ -85,8 +85,10 @@ def solve_keyframes(ctx: MotionContext, keyframes: list[Keyframe]) -> list[Knot]
     that is not a base placement is a straight line, solved at waypoints every `STRAIGHT_STEP`
     m, each seeded by the last, so the arm stays on one IK branch instead of swinging."""
     station = ctx.station
-    q_full = station.positions()
     commanded = station.commanded_positions()
+    # From where the robot is being driven, not where it lags: the base's tracking error
+    # would otherwise become a base move (towards the counter) in the next segment.
+    q_full = ctx.checks.configuration(commanded)
     gripper = station.actuated_index(GRIPPER_JOINT)
     knots: list[Knot] = []
     for frame in keyframes:

@@ -36,7 +36,7 @@ def scenario(request):
 
 
 def test_every_step_is_done_and_every_effect_still_holds_at_the_end(scenario):
-    world, plan, report = scenario
+    _, plan, report = scenario
     problems = [(s.id, s.status.value, s.reason) for s in report.steps
                 if s.status is not Status.DONE
                 and not (s.status is Status.ALREADY and s.implied)]

@@ -47,6 +47,8 @@ def test_text1_effects_are_measured(text1_report):
         assert key["measured"]["peak_travel_m"][0] >= key["measured"]["threshold_m"]
         assert key["measured"]["final_travel_m"][0] < 0.002
     assert pick["measured"]["rise_m"] > 0.03 and pick["measured"]["in_contact"]
+    # The grip is limited to about the PR2 gripper's 80 N, not whatever the PD error gives.
+    assert 60 <= pick["measured"]["grip_force_n"] <= 90
     assert place["measured"]["in_region"] and place["measured"]["released"]
     assert place["measured"]["tilt_deg"] < 15
     # Beneath the spout: the manifest's region is 3 cm across.
