@@ -124,11 +124,13 @@ def checked(ctx: MotionContext, start: np.ndarray, knots: list[Knot]) -> list[Kn
     keyframe's bodies; MotionError when a segment cannot be made free."""
     tracked = [k for k, j in enumerate(ctx.station.actuated_joints) if j.name() in IK_JOINTS]
     out: list[Knot] = []
-    previous, previous_exempt = start, ()
+    previous, previous_exempt, inherited, keyframe = start, (), (), None
     for knot in knots:
-        # A segment may touch what its keyframe touches and what the one before touched:
-        # backing off a button starts in contact with it.
-        exempt = (*previous_exempt, *knot.exempt)
+        # A keyframe's segments may touch what it touches and what the keyframe before it
+        # touched: backing off a button starts in contact with it, all the way out.
+        if knot.name != keyframe:
+            inherited, keyframe = previous_exempt, knot.name
+        exempt = (*inherited, *knot.exempt)
         if np.abs(knot.posture - previous)[tracked].max() < 1e-6:
             out.append(knot)            # the fingers alone: closing on a handle is meant
             continue                    # (and what the arm touched, it still touches)

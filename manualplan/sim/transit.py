@@ -141,10 +141,12 @@ class CollisionChecks:
         if self.checker.CheckEdgeCollisionFree(qa, qb):
             return None
         measure = self.checker.MeasureEdgeCollisionFree(qa, qb)
-        fraction = measure.alpha_or(-1.0) if measure.partially_free() else 0.0
+        if not measure.partially_free():            # it starts in collision
+            return self._at(qa, 0.0)
+        fraction = measure.alpha_or(0.0)
         step = EDGE_STEP / max(measure.distance(), 1e-9)
         at = self.checker.InterpolateBetweenConfigurations(qa, qb, min(1.0, fraction + step))
-        return self._at(at, max(fraction, 0.0))
+        return self._at(at, fraction)
 
     def _at(self, q: np.ndarray, fraction: float) -> Collision:
         clearance = self.checker.CalcRobotClearance(q, 0.05)
