@@ -80,7 +80,8 @@ class Knot:
     exempt: tuple = ()             # bodies the segment to it may touch (a contact motion)
 
 
-def solve_keyframes(ctx: MotionContext, keyframes: list[Keyframe]) -> list[Knot]:
+def solve_keyframes(ctx: MotionContext, keyframes: list[Keyframe],
+                    leaving: tuple = ()) -> list[Knot]:
     """Joint knots for the keyframes, solved in order from the current state. A tool move
     that is not a base placement is a straight line, solved at waypoints every `STRAIGHT_STEP`
     m, each seeded by the last, so the arm stays on one IK branch instead of swinging."""
@@ -115,16 +116,18 @@ def solve_keyframes(ctx: MotionContext, keyframes: list[Keyframe]) -> list[Knot]
                               converge=frame.move_base and k == len(solved or [None]) - 1,
                               name=frame.name, transit=frame.move_base,
                               exempt=tuple(frame.touching)))
-    return checked(ctx, station.commanded_positions(), knots)
+    return checked(ctx, station.commanded_positions(), knots, leaving)
 
 
-def checked(ctx: MotionContext, start: np.ndarray, knots: list[Knot]) -> list[Knot]:
+def checked(ctx: MotionContext, start: np.ndarray, knots: list[Knot],
+            leaving: tuple = ()) -> list[Knot]:
     """The knots with every segment that moves the arm or base checked for collisions: a
     transit routed around the world (postures inserted), a contact segment touching only its
-    keyframe's bodies; MotionError when a segment cannot be made free."""
+    keyframe's bodies (and, for the first keyframe, `leaving`: what the robot is in contact
+    with at `start`); MotionError when a segment cannot be made free."""
     tracked = [k for k, j in enumerate(ctx.station.actuated_joints) if j.name() in IK_JOINTS]
     out: list[Knot] = []
-    previous, previous_exempt, inherited, keyframe = start, (), (), None
+    previous, previous_exempt, inherited, keyframe = start, tuple(leaving), (), None
     for knot in knots:
         # A keyframe's segments may touch what it touches and what the keyframe before it
         # touched: backing off a button starts in contact with it, all the way out.
@@ -143,7 +146,7 @@ def checked(ctx: MotionContext, start: np.ndarray, knots: list[Knot]) -> list[Kn
                     for p in path[:-1]]
             out.append(knot)
         else:
-            hit = ctx.checks.collision(previous, knot.posture, exempt)
+            hit = ctx.checks.collision(previous, knot.posture, exempt, contact=True)
             if hit is not None:
                 raise MotionError(knot.name, f"{hit} on the way", {"collision": str(hit)})
             out.append(knot)
@@ -232,9 +235,11 @@ def joint_trajectory(start_time: float, start: np.ndarray, postures: list[np.nda
 
 
 def run_keyframes(ctx: MotionContext, keyframes: list[Keyframe],
-                  monitor: Callable[[Station], None] | None = None) -> float:
-    """Solve and play `keyframes`; returns the duration of the motion (s)."""
-    return play_knots(ctx, solve_keyframes(ctx, keyframes), monitor)
+                  monitor: Callable[[Station], None] | None = None,
+                  leaving: tuple = ()) -> float:
+    """Solve and play `keyframes` (`leaving`: the bodies the robot touches as it starts);
+    returns the duration of the motion (s)."""
+    return play_knots(ctx, solve_keyframes(ctx, keyframes, leaving), monitor)
 
 
 def play_knots(ctx: MotionContext, knots: list[Knot],

@@ -77,6 +77,7 @@ class CollisionChecks:
         np.fill_diagonal(nominal, -1)
         self.nominal = nominal
         self.current_exempt: frozenset[int] | None = None
+        self.padding = self.current_padding = padding
         self.holding = None
         self.holder = station.tool_frame.body()
         self.rng = np.random.default_rng(0)
@@ -133,10 +134,14 @@ class CollisionChecks:
                 q[i:i + 4] /= np.linalg.norm(q[i:i + 4])
         return q
 
-    def collision(self, a: np.ndarray, b: np.ndarray, exempt: tuple = ()) -> Collision | None:
+    def collision(self, a: np.ndarray, b: np.ndarray, exempt: tuple = (), *,
+                  contact: bool = False) -> Collision | None:
         """Where the straight joint-space segment between postures `a` and `b` first
-        collides (touching only `exempt` is allowed), or None when it is free."""
+        collides (touching only `exempt` is allowed), or None when it is free. A `contact`
+        segment (between IK waypoints that keep their own clearance, a short way apart)
+        may come closer than the padding, not into anything."""
         self._restore(exempt)         # (kept until another set is asked for: setting costs)
+        self._pad(0.0 if contact else self.padding)
         qa, qb = self.configuration(a), self.configuration(b)
         if self.checker.CheckEdgeCollisionFree(qa, qb):
             return None
@@ -158,6 +163,11 @@ class CollisionChecks:
         name = lambda i: self.station.scoped_body_name(plant.get_body(i))  # noqa: E731
         return Collision(fraction, name(clearance.robot_indices()[k]),
                          name(clearance.other_indices()[k]))
+
+    def _pad(self, padding: float) -> None:
+        if padding != self.current_padding:
+            self.checker.SetPaddingAllRobotEnvironmentPairs(padding)
+            self.current_padding = padding
 
     # --- transits ----------------------------------------------------------------------
     def route(self, start: np.ndarray, goal: np.ndarray) -> tuple[list[np.ndarray], Collision | None]:

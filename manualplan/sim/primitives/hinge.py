@@ -139,7 +139,7 @@ def _articulate(ctx, joint, raising, threshold, contact: Contact) -> Effect:
         _, frames = articulation_frames(ctx, joint, raising, threshold, contact, read())
         run_keyframes(ctx, frames[:-1], monitor=watch)
     station.settle(0.3, monitor=watch)
-    run_keyframes(ctx, frames[-1:], monitor=watch)
+    run_keyframes(ctx, frames[-1:], monitor=watch, leaving=frames[-2].touching)
     final = read()
     measured = {"start": rounded(start), "final": rounded(final),
                 "extreme": rounded(extreme[0]), "threshold": threshold,
