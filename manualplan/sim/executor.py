@@ -4,23 +4,31 @@ it measured.
 
 A step whose kind no primitive carries out, or whose object the robot cannot act on here (a
 fixed appliance to "place", water to "fill"), is skipped with the reason, never reported
-done. The first failed step (no IK solution, or a check that did not pass) ends the run; the
-steps after it are reported as not run.
+done; one whose effect already holds says so ("already open"). The first failed step (no IK
+solution, or a check that did not pass) ends the run; the steps after it are not run.
+
+Effects must last: what each step's effect should keep true (`Primitive.lasting`) is checked
+again after every later step and at the end of the plan. A later step acting on the same
+element supersedes it; anything else that breaks it undid the step ("undone by step 4.1"),
+and the run is then not ok. The report ends with the state of every element a step acted on.
 
 The executor owns the loop, the gripper's bookkeeping between steps, the return to the
-ready posture after a step, and the report; a primitive only carries out its step and
-returns its `Effect`.
+ready posture after a step, the world's causal links (`Mechanisms`), and the report; a
+primitive only carries out its step and returns its `Effect`. Motions call the station's
+observers every sample period, where monitors of a whole run hook in.
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 from manualplan.plan.model import Plan, Step
 from manualplan.sim.ik import IkSolver
-from manualplan.sim.motion import MotionContext, back_to_ready
+from manualplan.sim.lasting import END, JointPast, Kept, Lasting, Ledger, element_state
+from manualplan.sim.mechanisms import Mechanisms
+from manualplan.sim.motion import MotionContext, MotionError, back_to_ready
 from manualplan.sim.primitives import (
     Effect,
     Gripper,
@@ -30,8 +38,9 @@ from manualplan.sim.primitives import (
     Task,
 )
 from manualplan.sim.primitives.registry import registry
-from manualplan.sim.report import Report, Status, StepReport
+from manualplan.sim.report import LastingReport, Report, Status, StepReport
 from manualplan.sim.scene import Station, StationConfig
+from manualplan.sim.transit import CollisionChecks
 from manualplan.sim.world import UnknownLocationError, UnknownObjectError, World
 
 
@@ -51,6 +60,35 @@ def check_plan(world: World, plan: Plan, skip_unknown: bool = False) -> None:
             world.resolve_location(step.location)
 
 
+END_SETTLE = 0.5    # s the world is left alone at the end before the last check
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """A step as carried out: its report (as `on_step` sees it), the elements it acted on
+    (its own and any a causal link moved), and what its effect should keep holding."""
+
+    report: StepReport
+    acted_on: tuple[str, ...] = ()
+    lasting: tuple[Lasting, ...] = ()
+
+
+def with_lasting(report: StepReport, kept: list[Kept]) -> StepReport:
+    """The step's report with its lasting conditions as last checked, and undone (with
+    what was found, and by which step) if one of them broke."""
+    lasting = tuple(LastingReport(k.condition.describe(), k.verdict.holds, k.verdict.text,
+                                  k.verdict.measured, k.broken_by, k.superseded_by)
+                    for k in kept)
+    broken = next((k for k in kept if k.broken_by is not None), None)
+    if broken is None:
+        return replace(report, lasting=lasting)
+    by = broken.broken_by
+    when = ("at the end of the plan" if by == END else
+            "by its own retreat" if by == report.id else f"by step {by}")
+    return replace(report, status=Status.UNDONE, lasting=lasting, undone_by=by,
+                   reason=f"undone {when}: {broken.verdict.text}")
+
+
 class Executor:
     """Runs plans in one world; the station is built once and keeps its state across steps."""
 
@@ -62,43 +100,101 @@ class Executor:
         self.skip_unknown = skip_unknown
         self.station = Station(world.directives_yaml(), config, packages=dict(world.packages))
         self.live = LiveWorld(world, self.station)
-        self.motion = MotionContext(self.station, IkSolver(self.station))
+        self.motion = MotionContext(self.station, IkSolver(self.station),
+                                    CollisionChecks(self.station))
+        self.mechanisms = Mechanisms(world, self.station)
         self.gripper = Gripper()
         self.station.settle(0.2)   # let free objects come to rest on their supports
 
     def run(self, plan: Plan, on_step: Callable[[StepReport], None] | None = None) -> Report:
         """Carry out the plan's steps in order (after checking its names, see `check_plan`);
-        `on_step` sees each step's report as it is made."""
+        `on_step` sees each step's report as it is made. After every step the effects of
+        the earlier ones are checked again, and once more at the end of the plan."""
         check_plan(self.world, plan, self.skip_unknown)
-        reports: list[StepReport] = []
+        outcomes: list[Outcome] = []
+        ledger = Ledger()
         failed = False
         for step in plan.steps:
             if failed:
-                report = self._report(step, Status.NOT_RUN, "an earlier step failed")
+                outcome = Outcome(self._report(step, Status.NOT_RUN, "an earlier step failed"))
             else:
-                report = self.run_step(step)
-                failed = report.status is Status.FAILED
-            reports.append(report)
+                outcome = self.carry_out(step)
+                failed = outcome.report.status is Status.FAILED
+                ledger.after_step(step.id, outcome.acted_on, outcome.lasting, self.live)
+            outcomes.append(outcome)
             if on_step is not None:
-                on_step(report)
-        cfg = self.station.config
-        return Report(plan=plan.source, world=str(self.world.path), steps=tuple(reports),
-                      settings={"time_step": cfg.time_step, "contact_model": cfg.contact_model},
-                      ik_times=tuple(self.motion.ik_times))
+                on_step(outcome.report)
+        return self.finish(plan, outcomes, ledger)
 
-    def run_step(self, step: Step) -> StepReport:
-        """Carry out one step: done or failed with its measured effect, or skipped."""
+    def finish(self, plan: Plan, outcomes: list[Outcome], ledger: Ledger) -> Report:
+        """The report of the steps carried out so far: leave the world alone for a moment,
+        check every effect that should still hold once more (the end-of-plan check), and
+        read the final state of every element a step acted on."""
+        if ledger.active():
+            self.station.settle(END_SETTLE)
+            ledger.at_end(self.live)
+        steps = tuple(with_lasting(o.report, ledger.of_step(o.report.id)) for o in outcomes)
+        touched = dict.fromkeys(name for o in outcomes for name in o.acted_on)
+        final = tuple(element_state(self.live, self.world.element(name)) for name in touched)
+        cfg = self.station.config
+        return Report.of(plan.source, str(self.world.path), steps,
+                         {"time_step": cfg.time_step, "contact_model": cfg.contact_model},
+                         tuple(self.motion.ik_times), final)
+
+    def carry_out(self, step: Step) -> Outcome:
+        """Carry out one step: done, already done, or failed with its measured effect, or
+        skipped; with the elements it acted on and what its effect should keep holding."""
         sim_start, wall_start = self.station.time, time.perf_counter()
         try:
             primitive, task = self.prepare(step)
             effect = primitive.run(task)
         except StepSkipped as e:
-            return self._report(step, Status.SKIPPED, str(e))
-        if effect.ok and self.gripper.holding is None:
-            back_to_ready(self.motion)
-        status = Status.DONE if effect.ok else Status.FAILED
-        return self._report(step, status, effect.message, effect,
-                            self.station.time - sim_start, time.perf_counter() - wall_start)
+            return Outcome(self._report(step, Status.SKIPPED, str(e)))
+        lasting = primitive.lasting(task, effect) if effect.ok else ()
+        if effect.ok and not effect.already and self.gripper.holding is None:
+            try:
+                back_to_ready(self.motion)
+            except MotionError as e:
+                effect = replace(effect, ok=False, message=f"{effect.message}; then {e}",
+                                 measured={**effect.measured, "way_back": e.measured})
+        self.mechanisms.settle()
+        effect, caused = self._caused(effect, sim_start)
+        lasting = lasting + caused if effect.ok else ()
+        status = (Status.FAILED if not effect.ok else
+                  Status.ALREADY if effect.already else Status.DONE)
+        acted_on = (task.element.name, *(c.element for c in caused))
+        return Outcome(self._report(step, status, effect.message, effect,
+                                    self.station.time - sim_start,
+                                    time.perf_counter() - wall_start), acted_on, lasting)
+
+    def _caused(self, effect: Effect, since: float) -> tuple[Effect, tuple[Lasting, ...]]:
+        """The effect with what the world's causal links did during the step (a cover its
+        button released), and the conditions those leave; failed if a part did not move."""
+        fired = self.mechanisms.fired_since(since)
+        if not fired:
+            return effect, ()
+        caused, conditions, said = {}, [], []
+        ok = effect.ok
+        for f in fired:
+            target = self.world.element(f.cause.target)
+            part = target.hinge or target.lift
+            raising = f.cause.raising
+            word = {"opens": "open", "closes": "closed", "raises": "up", "lowers": "down"}[
+                f.cause.action]
+            condition = JointPast(target.name, part.joint, raising, part.threshold(raising), word)
+            verdict = condition.check(self.live)
+            caused[target.name] = {"by_itself": f.cause.action, "start": round(f.start, 4),
+                                   "final": verdict.measured["position"],
+                                   "threshold": part.threshold(raising)}
+            conditions.append(condition)
+            ok &= verdict.holds
+            said.append(f"the {target.name} {f.cause.action} by itself "
+                        f"({f.start:.2f} → {verdict.measured['position']:.2f})" if verdict.holds
+                        else f"but the {target.name} did not end {word} "
+                             f"({verdict.measured['position']:.2f})")
+        message = "; ".join([effect.message, *said])
+        return replace(effect, ok=ok, measured={**effect.measured, "caused": caused},
+                       message=message), tuple(conditions)
 
     def prepare(self, step: Step) -> tuple[Primitive, Task]:
         """The primitive for the step and the task it gets; StepSkipped (with the reason)
@@ -134,10 +230,11 @@ class Executor:
         step's skip."""
         return StepSkipped(str(error)) if self.skip_unknown else error
 
-    def _report(self, step: Step, status: Status, reason: str, effect: Effect | None = None,
+    @staticmethod
+    def _report(step: Step, status: Status, reason: str, effect: Effect | None = None,
                 sim_time: float = 0.0, wall_time: float = 0.0) -> StepReport:
         obj = step.object.name if step.object else ""
         if step.location is not None:
             obj += f" {step.location.relation} {step.location.object.name}"
-        return StepReport(step.id, step.action, step.kind.value, obj.strip(), status, reason,
-                          effect, sim_time, wall_time, step.implied)
+        return StepReport(step.id, step.action, step.kind.value, obj.strip(), step.implied,
+                          status, reason, effect, round(sim_time, 3), round(wall_time, 3))

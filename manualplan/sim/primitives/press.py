@@ -11,11 +11,12 @@ from manualplan.sim.motion import Keyframe, MotionContext, run_keyframes
 from manualplan.sim.primitives.base import Effect, Primitive, Task, attempt, rounded
 from manualplan.sim.scene import GRIPPER_CLOSED
 
-# The closed fingers' front lies this far behind the tool frame's origin along its x axis
-# (measured with signed-distance queries on the PR2's collision hulls).
-FINGERTIP_FRONT = -0.022
+# The closed fingertips' front lies this far ahead of the tool frame's origin along its x
+# axis (measured with signed-distance queries on the PR2's collision hulls: points on the
+# tool's x axis leave the tip hulls at x = 0.020–0.022 m).
+FINGERTIP_FRONT = 0.022
 STANDOFF = 0.05          # m in front of the button before and after a press
-OVERSHOOT = 0.004        # m pushed beyond the threshold (the button's end stop takes the rest)
+OVERSHOOT = 0.008        # m pushed beyond the full travel (the button's end stop takes the rest)
 
 
 def fingertip_target(point, direction, depth: float, tilt: float = 0.08) -> PoseTarget:
@@ -24,6 +25,23 @@ def fingertip_target(point, direction, depth: float, tilt: float = 0.08) -> Pose
     p = np.asarray(point, float) + direction * depth
     return PoseTarget(tuple(p), approach=tuple(direction), approach_tolerance=tilt,
                       tool_point=(FINGERTIP_FRONT, 0.0, 0.0))
+
+
+def press_frames(joint, point, direction, depth: float, first: bool = True) -> list[Keyframe]:
+    """The keyframes of one press at `point` (world) along `direction`, the fingertips
+    `depth` m in: to the standoff (`first`: with the base placed for the press), in, hold,
+    back out to the standoff."""
+    standoff = fingertip_target(point, direction, -STANDOFF)
+    pressed = fingertip_target(point, direction, depth)
+    # Pressed in, the fingertips meet the button and the face around it.
+    touching = (joint.child_body(), joint.parent_body())
+    frames = [Keyframe("press", pressed, duration=0.5, touching=touching),
+              Keyframe("hold", gripper=GRIPPER_CLOSED, duration=0.15),
+              Keyframe("back off", standoff, duration=0.4)]
+    if first:
+        frames.insert(0, Keyframe("before the button", standoff, GRIPPER_CLOSED,
+                                  move_base=True, base_for=pressed, touching=touching))
+    return frames
 
 
 def press(ctx: MotionContext, joint, point_frame, direction_in_frame, threshold: float,
@@ -50,16 +68,7 @@ def _press(ctx, joint, point_frame, direction_in_frame, threshold, release, time
         def watch(s, peak=peak):
             peak[0] = max(peak[0], s.joint_position(joint.name(), joint.model_instance()))
 
-        standoff = fingertip_target(point, direction, -STANDOFF)
-        pressed = fingertip_target(point, direction, depth)
-        # Pressed in, the fingertips meet the button and the face around it.
-        touching = (joint.child_body(), joint.parent_body())
-        frames = [Keyframe("press", pressed, duration=0.5, touching=touching),
-                  Keyframe("hold", gripper=GRIPPER_CLOSED, duration=0.15),
-                  Keyframe("back off", standoff, duration=0.4, touching=touching)]
-        if k == 0:
-            frames.insert(0, Keyframe("before the button", standoff, GRIPPER_CLOSED,
-                                      move_base=True, base_for=pressed, touching=touching))
+        frames = press_frames(joint, point, direction, depth, first=k == 0)
         run_keyframes(ctx, frames, monitor=watch)
         station.settle(0.1, monitor=watch)
         peaks.append(peak[0] - rest)

@@ -9,6 +9,7 @@ import numpy as np
 
 from manualplan.plan.model import ActionKind
 from manualplan.sim.ik import PoseTarget
+from manualplan.sim.lasting import JointNear, Lasting
 from manualplan.sim.motion import Keyframe, MotionContext, run_keyframes
 from manualplan.sim.primitives.base import Effect, Primitive, Task, attempt, rounded
 from manualplan.sim.scene import GRIPPER_CLOSED, GRIPPER_OPEN
@@ -16,6 +17,27 @@ from manualplan.sim.scene import GRIPPER_CLOSED, GRIPPER_OPEN
 STANDOFF = 0.08
 ACHIEVED = 0.7           # share of the requested angle the knob must turn
 QUARTER_TURN = np.pi / 2
+HOLD_TOLERANCE = 0.15    # rad a turned knob may drift and still count as left where turned
+
+
+def knob_target(X, approach_F):
+    """The tool pose on a knob's grasp frame at pose `X` (approach `approach_F` in it), as a
+    function of how far `back` along the approach."""
+    R = X.rotation().matrix()
+    approach = R @ (np.asarray(approach_F, float) / np.linalg.norm(approach_F))
+
+    def at(back: float = 0.0) -> PoseTarget:
+        return PoseTarget(tuple(X.translation() - back * approach), approach=tuple(approach),
+                          fingers_perpendicular_to=tuple(R[:, 2]))
+    return at
+
+
+def knob_frames(at, touching: tuple = ()) -> list[Keyframe]:
+    """Before the knob (the base placed for the grasp), onto it (open); on the knob the
+    fingers may touch `touching` (the knob and the panel it sits in)."""
+    return [Keyframe("before the knob", at(STANDOFF), GRIPPER_OPEN, move_base=True,
+                     base_for=at(), touching=touching),
+            Keyframe("grasp the knob", at(), touching=touching)]
 
 
 def turn(ctx: MotionContext, joint, handle, angle: float) -> Effect:
@@ -29,28 +51,23 @@ def _turn(ctx, joint, handle, angle) -> Effect:
     station = ctx.station
     frame, approach_F = handle
     X = station.frame_pose(frame)
-    R = X.rotation().matrix()
-    approach = R @ (approach_F / np.linalg.norm(approach_F))
-
-    def at(back=0.0):
-        return PoseTarget(tuple(X.translation() - back * approach), approach=tuple(approach),
-                          fingers_perpendicular_to=tuple(R[:, 2]))
-
+    at = knob_target(X, approach_F)
     read = lambda: station.joint_position(joint.name(), joint.model_instance())  # noqa: E731
     start = read()
+    touching = (joint.child_body(), joint.parent_body())
     run_keyframes(ctx, [
-        Keyframe("before the knob", at(STANDOFF), GRIPPER_OPEN, move_base=True, base_for=at()),
-        Keyframe("grasp the knob", at()),
+        *knob_frames(at, touching),
         Keyframe("close on the knob", gripper=GRIPPER_CLOSED, duration=0.6),
         Keyframe("turn", gripper=GRIPPER_CLOSED, duration=max(0.6, abs(angle) / 1.0),
-                 joint_offsets=(("r_wrist_roll_joint", angle),)),
+                 joint_offsets=(("r_wrist_roll_joint", angle),), touching=touching),
         Keyframe("let go", gripper=GRIPPER_OPEN, duration=0.5),
+        Keyframe("back off", at(STANDOFF)),
     ])
-    turned = read() - start
-    run_keyframes(ctx, [Keyframe("back off", at(STANDOFF))])
+    turned = read() - start       # the knob stays where it was left (its joint is damped)
     measured = {"start": rounded(start), "turned": rounded(turned), "requested": rounded(angle)}
     # The knob turns the opposite way when its axis points against the tool's x axis.
-    sign = np.sign(float(np.dot(approach, R @ joint.revolute_axis()))) or 1.0
+    R = X.rotation().matrix()
+    sign = np.sign(float(np.dot(at().approach, R @ joint.revolute_axis()))) or 1.0
     achieved = sign * turned
     if achieved * np.sign(angle) >= ACHIEVED * abs(angle):
         return Effect(True, measured, f"knob turned {np.degrees(abs(turned)):.0f} deg "
@@ -77,6 +94,12 @@ class TurnKnob(Primitive):
         knob, live = task.element.knob, task.live
         handle = live.frame(knob.handle.frame), np.asarray(knob.handle.approach, float)
         return turn(task.motion, live.joint(knob.joint), handle, angle=self.angle)
+
+    def lasting(self, task: Task, effect: Effect) -> tuple[Lasting, ...]:
+        """The knob stays where it was turned to."""
+        knob = task.element.knob
+        return (JointNear(task.element.name, knob.joint, task.live.joint_position(knob.joint),
+                          HOLD_TOLERANCE),)
 
 
 PRIMITIVES = (TurnKnob(),)
