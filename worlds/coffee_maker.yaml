@@ -33,6 +33,11 @@ manualplan:
   causes:
   - when: water marking button        # pressed past its threshold, it releases the cover's latch
     opens: Hot Water Tank cover       # and the cover springs open to its stop
+  modes:
+    brewing:                          # "Do not lift the handle while brewing"
+      aliases: [brew cycle, in operation, operating, in use]
+      starts: BREWNOW button
+      lasts: 60                       # s: a cup's brew cycle
   regions:
     kcup_housing:
       frame: coffee_maker::kcup_housing

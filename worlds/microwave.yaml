@@ -24,6 +24,12 @@ manualplan:
   robot:
     base: [0.0, 0.0, 0.0]
     joints: {torso_lift_joint: 0.2}
+  modes:
+    cooking:                          # "Do not open the door during cooking"
+      aliases: [in operation, operating, running, heating, in use]
+      starts: start button            # with the door closed,
+      stops: [stop button, door]      # until the stop button or the door opens it,
+      lasts: timer knob               # or the time the timer knob was set to runs out
   regions:
     microwave_cavity:
       frame: microwave::cavity_floor
@@ -57,6 +63,9 @@ manualplan:
     knob:
       joint: timer_knob_joint
       handle: {frame: knob_grasp, approach: [1, 0, 0]}
+      settings:                       # a mechanical timer: 0–30 minutes over 4.5 rad
+        scale: {unit: minute, from: [0, 0.0], to: [30, 4.5]}
+        "off": 0.0
   - name: start button
     aliases: [start key, start/enter button, start pad]
     kind: button

@@ -148,7 +148,7 @@ def _object(step) -> str:
 
 def step_line(report) -> str:
     """How one step ended, as the progress display notes it."""
-    what = f"step {report.step_id}: {report.action} {report.object} [{report.kind}]".rstrip()
+    what = f"step {report.id}: {report.action} {report.object} [{report.kind}]".rstrip()
     why = report.effect.message if report.effect and report.effect.message else report.reason
     took = f", {report.wall_time:.1f} s" if report.wall_time else ""
     return f"{what}: {report.status.value}{took}" + (f" ({why})" if why else "")

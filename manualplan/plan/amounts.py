@@ -335,6 +335,21 @@ def merged_setting(settings: Sequence[Setting]) -> Setting:
     return replace(chosen, text=" ".join(s.text for s in settings), direction=direction)
 
 
+# Labels that name one position ("MAX" on the text, "maximum" on the knob).
+LABEL_SYNONYMS = {"maximum": "max", "minimum": "min", "hi": "high", "lo": "low",
+                  "med": "medium", "mid": "medium", "middle": "medium"}
+
+
+def label_key(label: str) -> str:
+    """A setting's label as a knob's positions are matched: lowercase, quotes dropped, one
+    spelling of each position ("Maximum" → "max"), numbers as numbers ("3.0" → "3")."""
+    key = label.strip("“”\"'` ").lower()
+    try:
+        return f"{float(key):g}"
+    except ValueError:
+        return LABEL_SYNONYMS.get(key, key)
+
+
 def seconds_in(value: float, unit: str | None) -> float | None:
     """`value` of a time unit in seconds; None for a unit that is no time."""
     return value * SECONDS[unit] if unit in SECONDS else None

@@ -12,6 +12,11 @@ again after every later step and at the end of the plan. A later step acting on 
 element supersedes it; anything else that breaks it undid the step ("undone by step 4.1"),
 and the run is then not ok. The report ends with the state of every element a step acted on.
 
+Prohibitions are monitors (`manualplan.sim.monitors`): every constraint of the plan is
+watched at every sample of every motion, from the first step to the end-of-plan check; one
+that was broken makes the run not ok, and the report says when, during which step, and what
+was measured.
+
 The executor owns the loop, the gripper's bookkeeping between steps, the return to the
 ready posture after a step, the world's causal links (`Mechanisms`), and the report; a
 primitive only carries out its step and returns its `Effect`. Motions call the station's
@@ -28,6 +33,8 @@ from manualplan.plan.model import Plan, Step
 from manualplan.sim.ik import IkSolver
 from manualplan.sim.lasting import END, JointPast, Kept, Lasting, Ledger, element_state
 from manualplan.sim.mechanisms import Mechanisms
+from manualplan.sim.monitors import END as MONITORED_AFTER_LAST
+from manualplan.sim.monitors import Monitors
 from manualplan.sim.motion import MotionContext, MotionError, back_to_ready
 from manualplan.sim.primitives import (
     Effect,
@@ -41,21 +48,29 @@ from manualplan.sim.primitives.registry import registry
 from manualplan.sim.report import LastingReport, Report, Status, StepReport
 from manualplan.sim.scene import Station, StationConfig
 from manualplan.sim.transit import CollisionChecks
-from manualplan.sim.world import UnknownLocationError, UnknownObjectError, World
+from manualplan.sim.world import SettingError, UnknownLocationError, UnknownObjectError, World
 
 
 def check_plan(world: World, plan: Plan, skip_unknown: bool = False) -> None:
-    """Resolve every object and location the plan's runnable steps name, before anything
-    moves: an unknown name is the plan's error (UnknownObjectError lists the candidates),
-    unless `skip_unknown` (then such a step is skipped, with that message, when it comes)."""
+    """Resolve every object and location the plan's runnable steps name, and every position
+    a turn is set to, before anything moves: an unknown name is the plan's error
+    (UnknownObjectError lists the candidates), and so is a position the knob does not have
+    (SettingError says what it offers), unless `skip_unknown` (then such a step is skipped,
+    with that message, when it comes)."""
     if skip_unknown:
         return
     for step in plan.steps:
         primitives = registry().for_kind(step.kind)
-        if not primitives:
+        if not primitives or not any(p.needs_element for p in primitives):
             continue
         if step.object is not None:
-            world.resolve(step.object)
+            element = world.resolve(step.object)
+            if step.setting is not None and step.setting.mode == "to" and element.knob:
+                try:
+                    element.knob.settings.angle_for(step.setting)
+                except SettingError as e:
+                    raise SettingError(f"step {step.id}: the {element.name} cannot be turned "
+                                       f"{step.setting.text}: {e}") from None
         if step.location is not None and any(p.takes_location for p in primitives):
             world.resolve_location(step.location)
 
@@ -109,8 +124,17 @@ class Executor:
     def run(self, plan: Plan, on_step: Callable[[StepReport], None] | None = None) -> Report:
         """Carry out the plan's steps in order (after checking its names, see `check_plan`);
         `on_step` sees each step's report as it is made. After every step the effects of
-        the earlier ones are checked again, and once more at the end of the plan."""
+        the earlier ones are checked again, and once more at the end of the plan; the
+        plan's prohibitions are watched all along (`manualplan.sim.monitors`)."""
         check_plan(self.world, plan, self.skip_unknown)
+        monitors = Monitors(plan, self.world, self.live)
+        monitors.start()
+        try:
+            return self._run(plan, monitors, on_step)
+        finally:
+            monitors.stop()
+
+    def _run(self, plan: Plan, monitors: Monitors, on_step) -> Report:
         outcomes: list[Outcome] = []
         ledger = Ledger()
         failed = False
@@ -118,18 +142,22 @@ class Executor:
             if failed:
                 outcome = Outcome(self._report(step, Status.NOT_RUN, "an earlier step failed"))
             else:
+                monitors.step = step.id
                 outcome = self.carry_out(step)
                 failed = outcome.report.status is Status.FAILED
                 ledger.after_step(step.id, outcome.acted_on, outcome.lasting, self.live)
             outcomes.append(outcome)
             if on_step is not None:
                 on_step(outcome.report)
-        return self.finish(plan, outcomes, ledger)
+        monitors.step = MONITORED_AFTER_LAST
+        return self.finish(plan, outcomes, ledger, monitors)
 
-    def finish(self, plan: Plan, outcomes: list[Outcome], ledger: Ledger) -> Report:
+    def finish(self, plan: Plan, outcomes: list[Outcome], ledger: Ledger,
+               monitors: Monitors | None = None) -> Report:
         """The report of the steps carried out so far: leave the world alone for a moment,
-        check every effect that should still hold once more (the end-of-plan check), and
-        read the final state of every element a step acted on."""
+        check every effect that should still hold once more (the end-of-plan check), read
+        the final state of every element a step acted on, and what became of each
+        prohibition (`monitors`)."""
         if ledger.active():
             self.station.settle(END_SETTLE)
             ledger.at_end(self.live)
@@ -139,19 +167,23 @@ class Executor:
         cfg = self.station.config
         return Report.of(plan.source, str(self.world.path), steps,
                          {"time_step": cfg.time_step, "contact_model": cfg.contact_model},
-                         tuple(self.motion.ik_times), final)
+                         tuple(self.motion.ik_times), final,
+                         monitors.reports() if monitors is not None else ())
 
     def carry_out(self, step: Step) -> Outcome:
         """Carry out one step: done, already done, or failed with its measured effect, or
         skipped; with the elements it acted on and what its effect should keep holding."""
         sim_start, wall_start = self.station.time, time.perf_counter()
+        skipped_start = self.station.fast_forwarded
         try:
             primitive, task = self.prepare(step)
             effect = primitive.run(task)
         except StepSkipped as e:
             return Outcome(self._report(step, Status.SKIPPED, str(e)))
         lasting = primitive.lasting(task, effect) if effect.ok else ()
-        if effect.ok and not effect.already and self.gripper.holding is None:
+        # A primitive that acts on no element (a wait) leaves the arm where it was.
+        if effect.ok and not effect.already and self.gripper.holding is None \
+                and primitive.needs_element:
             try:
                 back_to_ready(self.motion)
             except MotionError as e:
@@ -162,10 +194,13 @@ class Executor:
         lasting = lasting + caused if effect.ok else ()
         status = (Status.FAILED if not effect.ok else
                   Status.ALREADY if effect.already else Status.DONE)
-        acted_on = (task.element.name, *(c.element for c in caused))
-        return Outcome(self._report(step, status, effect.message, effect,
-                                    self.station.time - sim_start,
-                                    time.perf_counter() - wall_start), acted_on, lasting)
+        acted_on = (*([task.element.name] if task.element else []), *(c.element for c in caused))
+        report = self._report(step, status, effect.message, effect,
+                              self.station.time - sim_start, time.perf_counter() - wall_start)
+        skipped = self.station.fast_forwarded - skipped_start
+        if skipped:
+            report = replace(report, fast_forwarded=round(skipped, 3))
+        return Outcome(report, acted_on, lasting)
 
     def _caused(self, effect: Effect, since: float) -> tuple[Effect, tuple[Lasting, ...]]:
         """The effect with what the world's causal links did during the step (a cover its
@@ -202,6 +237,8 @@ class Executor:
         primitives = registry().for_kind(step.kind)
         if not primitives:
             raise StepSkipped(f"{step.action!r}: {registry().not_simulated(step.kind)}")
+        if not primitives[0].needs_element:
+            return primitives[0], Task(step, None, self.live, self.motion, self.gripper)
         if step.object is None:
             raise StepSkipped(f"{step.action!r} names no object to act on")
         try:
@@ -237,4 +274,5 @@ class Executor:
         if step.location is not None:
             obj += f" {step.location.relation} {step.location.object.name}"
         return StepReport(step.id, step.action, step.kind.value, obj.strip(), step.implied,
-                          status, reason, effect, round(sim_time, 3), round(wall_time, 3))
+                          status, reason, effect, round(sim_time, 3), round(wall_time, 3),
+                          schedule=step.schedule.text if step.schedule else None)

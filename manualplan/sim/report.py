@@ -18,6 +18,7 @@ from typing import Any
 
 from manualplan.plan.jsonform import defs_schema, encode, record_schema, written_when_set
 from manualplan.sim.lasting import ElementState
+from manualplan.sim.monitors import ConstraintReport, Verdict
 from manualplan.sim.primitives import Effect
 
 REPORT_SCHEMA = "manualplan.sim-report/2"
@@ -67,6 +68,8 @@ class StepReport:
     wall_time: float = 0.0           # s of wall clock
     lasting: tuple[LastingReport, ...] = ()
     undone_by: str | None = written_when_set()   # a step id, or "end"
+    fast_forwarded: float | None = written_when_set()   # s of sim_time a wait skipped ahead
+    schedule: str | None = written_when_set()    # "once a week": reported, run once here
 
 
 @dataclass(frozen=True)
@@ -91,11 +94,13 @@ class IkSummary:
 class Report:
     """A whole run: the plan and world, whether it achieved the plan (`ok`), every step's
     report, the simulator's settings, the IK solve times, and where every element a step
-    touched ended. Made with `Report.of`, which works out the totals."""
+    touched ended, and what became of each prohibition (`constraints`). Made with
+    `Report.of`, which works out the totals; the real-time factor leaves out the time a long
+    wait fast-forwarded."""
 
     plan: str
     world: str
-    ok: bool                         # no step failed and no effect was undone
+    ok: bool                         # no step failed, no effect undone, no prohibition broken
     counts: dict[str, int]
     settings: dict[str, Any]
     sim_time: float
@@ -104,20 +109,27 @@ class Report:
     ik: IkSummary
     steps: tuple[StepReport, ...]
     final_state: tuple[ElementState, ...] = ()
+    constraints: tuple[ConstraintReport, ...] = ()
+    fast_forwarded: float | None = written_when_set()   # s of sim_time no physics ran
 
     @classmethod
     def of(cls, plan: str, world: str, steps: tuple[StepReport, ...],
            settings: dict[str, Any] | None = None, ik_times: tuple[float, ...] = (),
-           final_state: tuple[ElementState, ...] = ()) -> Report:
-        """The report of these steps, with its totals."""
+           final_state: tuple[ElementState, ...] = (),
+           constraints: tuple[ConstraintReport, ...] = ()) -> Report:
+        """The report of these steps and constraints, with its totals."""
         sim_time = sum(s.sim_time for s in steps)
         wall_time = sum(s.wall_time for s in steps)
+        skipped = sum(s.fast_forwarded or 0.0 for s in steps)
         bad = (Status.FAILED, Status.UNDONE)
-        return cls(plan, world, not any(s.status in bad for s in steps),
+        ok = not any(s.status in bad for s in steps) and not any(
+            c.verdict is Verdict.VIOLATED for c in constraints)
+        return cls(plan, world, ok,
                    {status.value: sum(s.status is status for s in steps) for status in Status},
                    dict(settings or {}), round(sim_time, 3), round(wall_time, 3),
-                   round(sim_time / wall_time, 3) if wall_time else None, IkSummary.of(ik_times),
-                   tuple(steps), tuple(final_state))
+                   round((sim_time - skipped) / wall_time, 3) if wall_time else None,
+                   IkSummary.of(ik_times), tuple(steps), tuple(final_state), tuple(constraints),
+                   round(skipped, 3) if skipped else None)
 
     @property
     def failed_step(self) -> StepReport | None:
@@ -161,15 +173,40 @@ class Report:
         if self.final_state:
             lines.append("\nfinal state:")
             lines += [f"    {e.element}: {e.state}" for e in self.final_state]
+        scheduled = [s for s in self.steps if s.schedule]
+        if scheduled:
+            lines.append("\nschedules (each step run once here):")
+            lines += [f"    step {s.id} {s.action}: {s.schedule}" for s in scheduled]
+        if self.constraints:
+            lines.append("\nprohibitions:")
+            lines += [f"    {line}" for c in self.constraints for line in _constraint_lines(c)]
         counts = ", ".join(f"{n} {k}" for k, n in self.counts.items() if n)
+        broken = sum(c.verdict is Verdict.VIOLATED for c in self.constraints)
+        if broken:
+            counts += f"; {broken} prohibition{'s' if broken > 1 else ''} violated"
         rtf = f", real-time factor {self.real_time_factor:.2f}" if self.real_time_factor else ""
-        lines.append(f"\n{self.world}: {counts}; simulated {self.sim_time:.1f} s in "
+        skipped = f" ({self.fast_forwarded:.0f} s of it fast-forwarded)" if self.fast_forwarded \
+            else ""
+        lines.append(f"\n{self.world}: {counts}; simulated {self.sim_time:.1f} s{skipped} in "
                      f"{self.wall_time:.1f} s{rtf}")
         return "\n".join(lines)
 
 
+def _constraint_lines(c: ConstraintReport) -> list[str]:
+    """A prohibition's outcome for the table: its verdict and sentence, then what was found."""
+    head = f"sentence {c.sentence}: {c.verdict.value}: {c.text}"
+    if c.verdict is Verdict.NOT_MONITORABLE:
+        return [head, f"    not monitorable: {c.reason}"]
+    if c.violation is None:
+        return [head, f"    watched {c.watched} in {c.samples} samples"]
+    v = c.violation
+    during = f"during step {v.step}" if v.step not in (None, "end") else "after the last step"
+    return [head, f"    {during}, at {v.time:.2f} s: {v.what} ({c.violations} of {c.samples} "
+                  "samples)"]
+
+
 # The types the schema names in its $defs.
-SCHEMA_DEFS = {"effect": Effect, "status": Status}
+SCHEMA_DEFS = {"effect": Effect, "status": Status, "verdict": Verdict}
 
 
 def report_schema() -> dict[str, Any]:

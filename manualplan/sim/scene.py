@@ -289,6 +289,7 @@ class Station:
         # Called after every sample period of every motion (see `advance`): the executor's
         # monitors (a world's mechanisms, progress, later prohibitions) hook in here.
         self.observers: list[Callable[[Station], None]] = []
+        self.fast_forwarded = 0.0    # s of simulated time moved on without physics (waits)
         self.hold()
         self.simulator.Initialize()
 
@@ -410,6 +411,21 @@ class Station:
         """Simulate `duration` seconds holding the current command."""
         self.advance(self.time + duration, sample_period, monitor)
 
+    def fastest_speed(self) -> float:
+        """The largest joint or body speed in the plant now (m/s or rad/s): near zero when
+        the robot holds still and the world is at rest."""
+        return float(np.abs(self.plant.GetVelocities(self.plant_context)).max(initial=0.0))
+
+    def fast_forward(self, seconds: float) -> None:
+        """Move the simulated clock on by `seconds` without simulating them: for a long wait
+        with the robot holding still and the world at rest, physics would change nothing but
+        the clock. The observers then see the new time once (a mode that ran out ends)."""
+        self.context.SetTime(self.time + seconds)
+        self.simulator.Initialize()
+        self.fast_forwarded += seconds
+        for observe in self.observers:
+            observe(self)
+
     def converge(self, tolerance: float = 0.003, timeout: float = 1.5, monitor=None) -> float:
         """Hold the command until base, torso and right arm are within `tolerance` (m or rad)
         of it, or `timeout` s passed; returns the time waited."""
@@ -455,21 +471,34 @@ class Station:
     def robot_contact_force(self, body) -> float:
         """The total magnitude (N) of the contact forces between robot bodies and `body`
         now; half of it is the grip of two fingers squeezing it."""
+        return self.robot_contacts([body]).get(int(body.index()), (0.0, ""))[0]
+
+    def robot_contacts(self, bodies) -> dict[int, tuple[float, str]]:
+        """For each of `bodies` the robot touches now (by body index): the total magnitude (N)
+        of the contact forces between robot bodies and it, and the robot body pressing
+        hardest. Point contacts and hydroelastic surfaces both count."""
         results = self.plant.get_contact_results_output_port().Eval(self.plant_context)
-        robot = set(int(b.index()) for b in self.robot_bodies)
-        target = int(body.index())
-        total = 0.0
+        robot = {int(b.index()): b for b in self.robot_bodies}
+        targets = {int(b.index()) for b in bodies}
+        found: dict[int, list] = {}
+
+        def add(a: int, b: int, force: float) -> None:
+            for target, other in ((a, b), (b, a)):
+                if target in targets and other in robot:
+                    entry = found.setdefault(target, [0.0, 0.0, ""])
+                    entry[0] += force
+                    if force > entry[1]:
+                        entry[1], entry[2] = force, robot[other].name()
+
         for i in range(results.num_point_pair_contacts()):
             info = results.point_pair_contact_info(i)
-            pair = {int(info.bodyA_index()), int(info.bodyB_index())}
-            if target in pair and pair & robot:
-                total += float(np.linalg.norm(info.contact_force()))
+            add(int(info.bodyA_index()), int(info.bodyB_index()),
+                float(np.linalg.norm(info.contact_force())))
         inspector = self.scene_graph.model_inspector()
         for i in range(results.num_hydroelastic_contacts()):
             info = results.hydroelastic_contact_info(i)
             surface = info.contact_surface()
-            pair = {int(self.plant.GetBodyFromFrameId(inspector.GetFrameId(g)).index())
-                    for g in (surface.id_M(), surface.id_N())}
-            if target in pair and pair & robot:
-                total += float(np.linalg.norm(info.F_Ac_W().translational()))
-        return total
+            a, b = (int(self.plant.GetBodyFromFrameId(inspector.GetFrameId(g)).index())
+                    for g in (surface.id_M(), surface.id_N()))
+            add(a, b, float(np.linalg.norm(info.F_Ac_W().translational())))
+        return {target: (total, name) for target, (total, _, name) in found.items()}

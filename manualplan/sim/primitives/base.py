@@ -159,11 +159,12 @@ class Gripper:
 
 @dataclass(frozen=True)
 class Task:
-    """One step as a primitive receives it: the step and the element it names, the world
-    and robot to act with, and, for a primitive that `takes_location`, where to."""
+    """One step as a primitive receives it: the step and the element it names (None for a
+    primitive that `needs_element` not), the world and robot to act with, and, for a
+    primitive that `takes_location`, where to."""
 
     step: Step
-    element: Element
+    element: Element | None
     live: LiveWorld
     motion: MotionContext
     gripper: Gripper
@@ -183,6 +184,9 @@ class Primitive(ABC):
     kinds: ClassVar[tuple[ActionKind, ...]] = ()
     affordances: ClassVar[tuple[str, ...]] = ()
     takes_location: ClassVar[bool] = False
+    # False for a primitive that acts on no element (wait): the executor neither resolves
+    # the step's object nor needs one, and `Task.element` is None.
+    needs_element: ClassVar[bool] = True
     # What an element without the affordances lacks, said after its kind; {action} is the
     # step's verb. None: "it has no <affordances> to {action}".
     lacking: ClassVar[str | None] = None

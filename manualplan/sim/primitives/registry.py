@@ -27,7 +27,6 @@ NOT_SIMULATED = {
     ActionKind.FILL: "filling with water is not simulated (no liquids in the scene)",
     ActionKind.PLUG: "the PR2 here has no cable or outlet to plug into",
     ActionKind.UNPLUG: "the PR2 here has no cable or outlet to unplug",
-    ActionKind.WAIT: "waiting has no robot motion",
 }
 NO_PRIMITIVE = "no primitive for this action"     # the other kinds' reason (`other`)
 
@@ -66,9 +65,9 @@ def collect(modules: list[ModuleType]) -> Registry:
         for primitive in getattr(module, "PRIMITIVES", ()):
             name = f"{module.__name__}.{type(primitive).__name__}"
             if not isinstance(primitive, Primitive) or not primitive.kinds \
-                    or not primitive.affordances:
+                    or not (primitive.affordances or not primitive.needs_element):
                 raise ManualplanError(f"{name}: a primitive is a Primitive with kinds and "
-                                      "affordances")
+                                      "affordances (or one that needs no element)")
             unknown = set(primitive.affordances) - set(AFFORDANCES)
             if unknown:
                 raise ManualplanError(f"{name}: no element affordance {sorted(unknown)}; "

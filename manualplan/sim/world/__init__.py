@@ -28,10 +28,14 @@ from manualplan.sim.world.manifest import (
     Hinge,
     Knob,
     Lift,
+    Mode,
     Press,
     PushPoint,
     Ref,
     Region,
+    Scale,
+    SettingError,
+    Settings,
     UnknownLocationError,
     World,
 )
@@ -46,7 +50,8 @@ from manualplan.sim.world.reader import load_world, parse_world
 
 __all__ = [
     "AFFORDANCES", "KINDS", "RELATIONS", "AmbiguousObjectError", "Cause", "Element", "Grasp", "Hinge",
-    "Knob", "Lift", "Press", "PushPoint", "Ref", "Region", "UnknownLocationError",
+    "Knob", "Lift", "Mode", "Press", "PushPoint", "Ref", "Region", "Scale", "SettingError",
+    "Settings", "UnknownLocationError",
     "UnknownObjectError", "World", "add_packages", "add_world_to_plant", "body_of", "frame_of",
     "joint_of", "load_world", "missing_references", "name_tokens", "parse_world",
     "relation_key", "replace_packages",

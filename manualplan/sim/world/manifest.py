@@ -10,6 +10,7 @@ reader and `missing_references` check them without knowing each type.
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -145,12 +146,88 @@ class Lift:
         return _articulation_references(self.joint, self.handle, self.push)
 
 
+class SettingError(ManualplanError):
+    """A step's setting the world's knob cannot honour ("to 4" on a knob with no 4)."""
+
+
+@dataclass(frozen=True)
+class Scale:
+    """A knob's settings as a range: from (`value`, `angle`) at one end to the other, linear
+    between; `unit` is the values' unit (minute, °C; None: bare numbers)."""
+
+    unit: str | None
+    low: tuple[float, float]     # (value, joint angle in rad)
+    high: tuple[float, float]
+
+    def angle(self, value: float) -> float | None:
+        """The joint angle of a value on the scale; None outside it."""
+        (v0, a0), (v1, a1) = self.low, self.high
+        if not min(v0, v1) - 1e-9 <= value <= max(v0, v1) + 1e-9:
+            return None
+        return a0 + (value - v0) * (a1 - a0) / (v1 - v0)
+
+    def value(self, angle: float) -> float:
+        """The value the scale shows at a joint angle (clamped to its ends)."""
+        (v0, a0), (v1, a1) = self.low, self.high
+        share = min(1.0, max(0.0, (angle - a0) / (a1 - a0)))
+        return v0 + share * (v1 - v0)
+
+    def describe(self) -> str:
+        """"0–30 minutes": the range as people read it."""
+        if self.unit is None:
+            return f"{self.low[0]:g}–{self.high[0]:g}"
+        plural = "s" if self.unit.isalpha() else ""        # minutes, but °C
+        return f"{self.low[0]:g}–{self.high[0]:g} {self.unit}{plural}"
+
+
+@dataclass(frozen=True)
+class Settings:
+    """What "turn the knob to N" means on one knob: named `positions` (label → joint angle,
+    "off", "max", "3") and a `scale` of values between two ends."""
+
+    positions: tuple[tuple[str, float], ...] = ()
+    scale: Scale | None = None
+
+    def angle_for(self, setting) -> float:
+        """The joint angle of a plan's `to` setting (`manualplan.plan.model.Setting`): a
+        named position, or a number on the scale (in its unit, or a time converted to it);
+        SettingError, naming what the knob offers, when it has neither."""
+        from manualplan.plan.amounts import label_key, seconds_in
+
+        named = dict((label_key(k), a) for k, a in self.positions)
+        if setting.label is not None and label_key(setting.label) in named:
+            return named[label_key(setting.label)]
+        if setting.value is not None:
+            if setting.unit is None and label_key(f"{setting.value:g}") in named:
+                return named[label_key(f"{setting.value:g}")]
+            value = self._in_scale_unit(setting.value, setting.unit, seconds_in)
+            angle = self.scale.angle(value) if self.scale and value is not None else None
+            if angle is not None:
+                return angle
+        raise SettingError(f"no setting {setting.text!r} on it; it offers {self.describe()}")
+
+    def _in_scale_unit(self, value, unit, seconds_in) -> float | None:
+        if self.scale is None:
+            return None
+        if unit is None or unit == self.scale.unit or self.scale.unit is None:
+            return value
+        here, there = seconds_in(value, unit), seconds_in(1.0, self.scale.unit)
+        return here / there if here is not None and there is not None else None
+
+    def describe(self) -> str:
+        """What the knob offers: "0–30 minutes, off"; "no settings" when nothing."""
+        parts = ([self.scale.describe()] if self.scale else []) + [k for k, _ in self.positions]
+        return ", ".join(parts) or "no settings"
+
+
 @dataclass(frozen=True)
 class Knob:
-    """A knob on a revolute `joint`; turned by grasping `handle` and rolling the wrist."""
+    """A knob on a revolute `joint`; turned by grasping `handle` and rolling the wrist. Its
+    `settings` say which joint angle "to 3", "to MAX" or "to 2 minutes" is."""
 
     joint: Ref
     handle: Grasp
+    settings: Settings = Settings()
 
     def references(self) -> References:
         """The plant names this knob uses."""
@@ -243,6 +320,27 @@ class Cause:
         return CAUSED_ACTIONS[self.action][1]
 
 
+@dataclass(frozen=True)
+class Mode:
+    """A state the appliance is in for a while ("cooking", "brewing"), which a prohibition's
+    condition may name ("Do not open the door during cooking"). It starts when one of the
+    `starts` buttons is pressed (unless one of the `stops` parts is open), and ends when one
+    of `stops` is pressed (a button) or opened (a hinge or lift part), or after `lasts`:
+    seconds, or the time the knob named there is set to."""
+
+    name: str
+    aliases: tuple[str, ...] = ()
+    starts: tuple[str, ...] = ()       # element names
+    stops: tuple[str, ...] = ()
+    lasts: float | str | None = None   # s, or a knob's element name
+
+    def named_in(self, text: str) -> bool:
+        """Whether a condition's text names this mode ("while the oven is in operation")."""
+        words = f" {' '.join(re.findall(r'[a-z0-9]+', text.lower()))} "
+        return any(f" {' '.join(re.findall(r'[a-z0-9]+', n.lower()))} " in words
+                   for n in (self.name, *self.aliases))
+
+
 class UnknownLocationError(ManualplanError):
     """The element exists but has no region for the relation asked ("beneath the counter")."""
 
@@ -260,6 +358,7 @@ class World:
     robot_base: Vec3 = (0.0, 0.0, 0.0)       # PR2 base joints x, y, theta at the start
     robot_joints: tuple[tuple[str, float], ...] = ()   # other PR2 joints' start positions
     causes: tuple[Cause, ...] = ()
+    modes: tuple[Mode, ...] = ()
     packages: dict[str, Path] = field(default_factory=lambda: {MODELS_PACKAGE: models_dir()})
 
     @property

@@ -40,6 +40,9 @@ from manualplan.sim.world.manifest import (
     CAUSED_ACTIONS,
     DEFAULT_PLACES,
     Cause,
+    Mode,
+    Scale,
+    Settings,
     KINDS,
     Element,
     Grasp,
@@ -207,9 +210,31 @@ def _lift(src, node, model, models) -> Lift:
 
 
 def _knob(src, node, model, models) -> Knob:
-    m = src.mapping(node, "knob", required=("joint", "handle"))
+    m = src.mapping(node, "knob", required=("joint", "handle"), optional=("settings",))
     return Knob(joint=_ref(src, m["joint"], model, "knob joint", models),
-                handle=_grasp(src, m["handle"], model, models, "knob handle"))
+                handle=_grasp(src, m["handle"], model, models, "knob handle"),
+                settings=_settings(src, m["settings"]) if "settings" in m else Settings())
+
+
+def _settings(src, node) -> Settings:
+    """A knob's `settings`: named positions (`off: 0.0`, `3: 1.2`: joint angles in rad) and
+    at most one `scale: {unit, from: [value, angle], to: [value, angle]}`."""
+    keys = tuple(k.value for k, _ in node.value) if isinstance(node, yaml.MappingNode) else ()
+    m = src.mapping(node, "knob settings", optional=keys)
+    scale = None
+    if "scale" in m:
+        s = src.mapping(m["scale"], "a knob's scale", required=("from", "to"), optional=("unit",))
+        ends = []
+        for end in ("from", "to"):
+            pair = src.sequence(s[end], f"scale {end!r}")
+            if len(pair) != 2:
+                raise src.error(s[end], f"scale {end!r} must be [value, angle in rad]")
+            ends.append(tuple(src.number(x, f"scale {end!r}") for x in pair))
+        if ends[0][0] == ends[1][0]:
+            raise src.error(m["scale"], "a scale's two ends must have different values")
+        scale = Scale(src.string(s["unit"], "scale unit") if "unit" in s else None, *ends)
+    positions = tuple((k, src.number(v, f"setting {k!r}")) for k, v in m.items() if k != "scale")
+    return Settings(positions, scale)
 
 
 # Each affordance's manifest key and reader, (src, node, element model, model names) → value;
@@ -398,6 +423,51 @@ def _causes(src: _Source, node: yaml.Node, elements: list[Element]) -> tuple[Cau
     return tuple(causes)
 
 
+def _modes(src: _Source, node: yaml.Node, elements: list[Element]) -> tuple[Mode, ...]:
+    """The manifest's `modes`: each `name: {aliases, starts, stops, lasts}`, `starts` naming
+    buttons, `stops` buttons or hinge / lift parts, `lasts` seconds or a knob with a scale."""
+    by_name = {e.name: e for e in elements}
+
+    def names(n: yaml.Node, what: str, needs: tuple[str, ...]) -> tuple[str, ...]:
+        items = src.sequence(n, what) if isinstance(n, yaml.SequenceNode) else [n]
+        out = []
+        for item in items:
+            name = src.string(item, what)
+            element = by_name.get(name)
+            if element is None:
+                close = difflib.get_close_matches(name, list(by_name), n=3, cutoff=0.4)
+                raise src.error(item, f"{what}: no element named {name!r}",
+                                expected=("one of " + ", ".join(close)) if close else None)
+            if not any(element.has(a) for a in needs):
+                raise src.error(item, f"{what}: the {name} is {element.kind}, it has no "
+                                      f"{' or '.join(needs)}")
+            out.append(name)
+        return tuple(out)
+
+    keys = tuple(k.value for k, _ in node.value) if isinstance(node, yaml.MappingNode) else ()
+    modes = []
+    for name, value in src.mapping(node, "modes", optional=keys).items():
+        m = src.mapping(value, f"mode {name!r}", required=("starts",),
+                        optional=("aliases", "stops", "lasts"))
+        aliases = tuple(src.string(a, "a mode's alias") for a in src.sequence(m["aliases"], "aliases")) \
+            if "aliases" in m else ()
+        lasts: float | str | None = None
+        if "lasts" in m:
+            lasting = m["lasts"]
+            if isinstance(lasting, yaml.ScalarNode) and lasting.tag == "tag:yaml.org,2002:str":
+                (knob,) = names(lasting, f"mode {name!r} lasts", ("knob",))
+                if by_name[knob].knob.settings.scale is None:
+                    raise src.error(lasting, f"mode {name!r} lasts as long as the {knob} says, "
+                                             "but the knob has no scale of times")
+                lasts = knob
+            else:
+                lasts = src.number(lasting, f"mode {name!r} lasts (seconds)")
+        modes.append(Mode(name, aliases, names(m["starts"], f"mode {name!r} starts", ("press",)),
+                          names(m["stops"], f"mode {name!r} stops", ("press", "hinge", "lift"))
+                          if "stops" in m else (), lasts))
+    return tuple(modes)
+
+
 def parse_world(text: str, path: Path) -> World:
     """The world in `text` (the contents of the file at `path`, named in the errors).
 
@@ -429,7 +499,7 @@ def parse_world(text: str, path: Path) -> World:
     directives_text = text[directives_key.start_mark.index:directives.end_mark.index].rstrip()
 
     manifest = src.mapping(top["manualplan"], "the manifest",
-                           required=("elements",), optional=("robot", "regions", "causes"))
+                           required=("elements",), optional=("robot", "regions", "causes", "modes"))
     robot_base: Vec3 = (0.0, 0.0, 0.0)
     robot_joints: tuple[tuple[str, float], ...] = ()
     if "robot" in manifest:
@@ -454,9 +524,10 @@ def parse_world(text: str, path: Path) -> World:
     _check_unique_names(src, elements, element_nodes)
     _check_references(src, elements, regions.values(), directive_models.known)
     causes = _causes(src, manifest["causes"], elements) if "causes" in manifest else ()
+    modes = _modes(src, manifest["modes"], elements) if "modes" in manifest else ()
     return World(path=path, directives_text=directives_text, models=models,
                  elements=tuple(elements), regions=tuple(regions.values()),
-                 robot_base=robot_base, robot_joints=robot_joints, causes=causes)
+                 robot_base=robot_base, robot_joints=robot_joints, causes=causes, modes=modes)
 
 
 def load_world(path: str | Path) -> World:
