@@ -237,8 +237,14 @@ def element_state(live: LiveWorld, element) -> ElementState:
         return ElementState(element.name, element.kind, word, {"travel_m": _rounded(travel, 5)})
     if element.knob is not None:
         angle = live.joint_position(element.knob.joint)
-        return ElementState(element.name, element.kind, f"at {angle:.2f} rad",
-                            {"position": _rounded(angle)})
+        scale = element.knob.settings.scale
+        if scale is None:
+            return ElementState(element.name, element.kind, f"at {angle:.2f} rad",
+                                {"position": _rounded(angle)})
+        value = scale.value(angle)       # what its scale reads: "at 2 minute (0.30 rad)"
+        unit = f" {scale.unit}" if scale.unit else ""
+        return ElementState(element.name, element.kind, f"at {value:.3g}{unit} ({angle:.2f} rad)",
+                            {"position": _rounded(angle), "setting": _rounded(value, 3)})
     pose = station.body_pose(live.body(element.body))
     p = pose.translation()
     regions = [r.name for r in live.world.regions if live.region(r).contains(p)]
