@@ -1,4 +1,5 @@
-# Primitive test: the microwave's door (open / close), timer knob (turn) and keys.
+# Primitive test: the microwave's door (open / close), timer knob (turn) and keys; a mode of a
+# fixed time for the monitors' test ("Do not open the door during cooking").
 directives:
 - add_model:
     name: counter
@@ -19,6 +20,11 @@ manualplan:
   robot:
     base: [0.0, 0.0, 0.0]
     joints: {torso_lift_joint: 0.2}
+  modes:
+    cooking:
+      starts: start button
+      stops: [door]
+      lasts: 60
   elements:
   - name: door
     aliases: [microwave door, oven door]
