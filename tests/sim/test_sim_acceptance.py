@@ -10,6 +10,7 @@ from __future__ import annotations
 import pytest
 
 from manualplan.plan.pipeline import compile_file
+from manualplan.sim.monitors import Verdict
 from manualplan.sim.report import Status
 from tests.sim.support import executor_for
 from tests.support import DATA
@@ -58,3 +59,15 @@ def test_the_report_gives_where_everything_touched_ended(scenario):
     final = {e.element: e.state for e in report.final_state}
     for element, state in FINAL[world].items():
         assert final[element].startswith(state), (element, final[element])
+
+
+def test_the_texts_amounts_and_prohibitions_hold(scenario):
+    world, _, report = scenario
+    assert all(c.verdict is Verdict.HELD for c in report.constraints), report.constraints
+    if world == "microwave":     # "Turn the timer knob to 2 minutes", "Wait 2 minutes"
+        (rule,) = report.constraints
+        assert rule.forbids == "open the door during cooking" and rule.samples > 0
+        knob = next(e for e in report.final_state if e.element == "timer knob")
+        assert knob.measured["setting"] == pytest.approx(2.0, abs=0.5)
+        wait = next(s for s in report.steps if s.kind == "wait")
+        assert wait.fast_forwarded > 100
