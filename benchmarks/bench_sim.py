@@ -3,6 +3,11 @@ IK time per pose.
 
     OMP_NUM_THREADS=1 MANUALPLAN_DRAKE_MODELS=../shared/drake_models \\
         .venv/bin/python benchmarks/bench_sim.py [--only text1,press] [--no-peer] [--quiet]
+        .venv/bin/python benchmarks/bench_sim.py --monitors
+
+`--monitors` measures what watching prohibitions costs: Text 1 run with four prohibitions (one
+contact, one button, one hinge, one object leaving its place) against Text 1 with none, in the
+same run, and the time spent in the monitors' observer per sample.
 
 Real-time factor = simulated seconds / wall seconds for the whole step (IK, collision
 checks, trajectory building, physics); "physics RTF" leaves the IK time out; "CPU RTF" divides
@@ -32,7 +37,8 @@ sys.path.insert(0, str(ROOT))
 
 from manualplan.cli.progress import Progress  # noqa: E402
 from manualplan.data import shipped_worlds  # noqa: E402
-from manualplan.plan.model import ActionKind, Location, ObjectRef, Plan, Step  # noqa: E402
+from manualplan.plan.model import ActionKind, Constraint, Location, ObjectRef, Plan, Step  # noqa: E402
+from manualplan.sim import monitors  # noqa: E402
 from manualplan.sim.executor import Executor  # noqa: E402
 from manualplan.sim.scene import StationConfig  # noqa: E402
 from manualplan.sim.world import load_world  # noqa: E402
@@ -108,12 +114,53 @@ def run(name: str, config: StationConfig, label: str, progress: Progress) -> Run
                report.sim_time, wall, cpu, sum(ik), [1000 * t for t in ik])
 
 
+def text1_monitored() -> Plan:
+    """Text 1 with a prohibition of each kind of watch (whether they hold does not matter)."""
+    def forbid(action, kind, head, mods=()):
+        return Constraint(1, "forbid", action, ObjectRef(head, tuple(mods)),
+                          action_kind=ActionKind(kind))
+    rules = (forbid("touch", "press", "pot", ["thermos"]), forbid("press", "press", "key", ["Push"]),
+             forbid("open", "open", "lid"), forbid("remove", "remove", "cup"))
+    plan = text1()
+    return Plan(plan.source, plan.title, plan.steps, rules, sentences=plan.sentences)
+
+
+def bench_monitors(progress: Progress) -> None:
+    """Text 1 with and without four prohibitions, at our settings, one after the other."""
+    spent = []
+    observe = monitors.Monitors.observe
+
+    def timed(self, station):
+        started = time.perf_counter()
+        observe(self, station)
+        spent.append(time.perf_counter() - started)
+
+    monitors.Monitors.observe = timed
+    SCENARIOS["text1_monitored"] = ("thermos_pot", text1_monitored)
+    bare = run("text1", OURS, "no prohibitions", progress)
+    watched = run("text1_monitored", OURS, "4 prohibitions", progress)
+    monitors.Monitors.observe = observe
+    for r in (bare, watched):
+        print(f"{r.scenario:<16} {r.settings:<16} sim {r.sim_s:6.2f} s  wall {r.wall_s:6.2f} s  "
+              f"RTF {r.rtf:5.2f}  CPU RTF {r.cpu_rtf:5.2f}")
+    print(f"\nmonitors: {len(spent)} samples, {1e6 * statistics.mean(spent):.0f} µs per sample "
+          f"(p90 {1e6 * sorted(spent)[int(0.9 * (len(spent) - 1))]:.0f} µs), "
+          f"{sum(spent):.2f} s = {100 * sum(spent) / watched.wall_s:.1f} % of the run's wall time; "
+          f"CPU RTF with / without x{watched.cpu_rtf / max(bare.cpu_rtf, 1e-9):.2f}")
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--only", help="comma-separated scenarios: " + ", ".join(SCENARIOS))
     parser.add_argument("--no-peer", action="store_true", help="skip the dt=1e-3 peer runs")
     parser.add_argument("-q", "--quiet", action="store_true", help="show no progress")
+    parser.add_argument("--monitors", action="store_true",
+                        help="only what watching prohibitions costs (Text 1 with and without)")
     args = parser.parse_args(argv)
+    if args.monitors:
+        with Progress.for_command(args.quiet) as progress:
+            bench_monitors(progress)
+        return 0
     names = args.only.split(",") if args.only else list(SCENARIOS)
     rows, ik_all = [], []
     with Progress.for_command(args.quiet) as progress:
