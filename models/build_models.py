@@ -390,7 +390,8 @@ def kcup() -> Model:
 def coffee_maker() -> Model:
     # Footprint x in [-0.17, 0.13], y in [-0.2, 0.12]. A base plate with the drip tray at the
     # front; a column at the back; a head over the tray with the K-Cup housing (an open-topped
-    # pocket, 50 mm deep, 100 mm square: room for the PR2's fingertips beside a 50 mm pod)
+    # pocket, 50 mm deep, 125 × 140 mm: the PR2's fingers, tilted 45 degrees round a 50 mm
+    # pod, keep their clearance from its walls)
     # under the front facing; the hot water tank on the column's right (-y) side, low (0.25 m)
     # and clear of the facing, so a gripper pushing its open cover shut never reaches over it.
     head = (0.165, 0.245)                 # the head's bottom and top
@@ -401,15 +402,15 @@ def coffee_maker() -> Model:
         (span_box("base_plate", (-0.17, 0.13), (-0.2, 0.12), (0.0, 0.03), DARK),
          span_box("column", (-0.03, 0.13), (-0.12, 0.12), (0.03, column_top), DARK),
          span_box("water_tank", (-0.03, 0.13), (-0.2, -0.12), (0.03, tank_top), GLASS),
-         span_box("head_front", (-0.17, -0.15), (-0.12, 0.12), head, DARK),
-         span_box("head_back", (-0.05, -0.03), (-0.12, 0.12), head, DARK),
-         span_box("head_left", (-0.15, -0.05), (0.05, 0.12), head, DARK),
-         span_box("head_right", (-0.15, -0.05), (-0.12, -0.05), head, DARK)),
+         span_box("head_front", (-0.17, -0.16), (-0.12, 0.12), head, DARK),
+         span_box("head_back", (-0.035, -0.03), (-0.12, 0.12), head, DARK),
+         span_box("head_left", (-0.16, -0.035), (0.07, 0.12), head, DARK),
+         span_box("head_right", (-0.16, -0.035), (-0.12, -0.07), head, DARK)),
         3.8,
         frames=(Frame("hot_water_tank", (0.05, -0.16, 0.14)),))
     # The pocket's floor is a link of its own (welded), the one surface a K-Cup is set on.
     housing = Link(
-        "housing_floor", (span_box("pocket_floor", (-0.15, -0.05), (-0.05, 0.05),
+        "housing_floor", (span_box("pocket_floor", (-0.16, -0.035), (-0.07, 0.07),
                                    (head[0], head[1] - 0.05), GREY),),
         0.2, frames=(Frame("kcup_housing", (-0.1, 0.0, head[1] - 0.05)),))
     housing_weld = Joint("housing_floor_mount", "fixed", "body", "housing_floor")

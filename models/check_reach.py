@@ -133,7 +133,8 @@ def set_down_frames(ex: Executor, obj, holder, region) -> list:
     level[2] = 0.0
     level = level / np.linalg.norm(level) if np.linalg.norm(level) > 0.2 else np.array([1.0, 0, 0])
     from_above = holder.kind == "receptacle"
-    way = PlaceWay(target + option.offset, approach, option.fingers_normal, level, from_above)
+    way = PlaceWay.candidates(target + option.offset, approach, option.fingers_normal, level,
+                              from_above)[-1]
     return way.frames((live.body(obj.body), live.support_of(region)))
 
 

@@ -115,7 +115,7 @@ class IkSolver:
                 for g in plant.GetCollisionGeometriesForBody(body)]
 
     def solve_placing_base(self, targets, seed_q: np.ndarray, heading, *,
-                           touching: tuple = ()) -> IkResult:
+                           touching: tuple = (), clearance: float | None = None) -> IkResult:
         """Stand the base where every pose in `targets` (one PoseTarget or several) is within
         comfortable reach, facing `heading` (rad, world yaw); tries the base offsets in order
         and returns the solution for the first target. `heading` may be several yaws, tried
@@ -150,7 +150,8 @@ class IkSolver:
                 # the later poses may touch what the motion touches (a free object in hand
                 # is touched throughout).
                 near = touching if k else tuple(b for b in touching if b.is_floating_base_body())
-                result = self.solve(target, q, touching=near, attempts=3)
+                result = self.solve(target, q, touching=near, attempts=3,
+                                    clearance=clearance if k else None)
                 if not result.ok:
                     break
                 first = result if k == 0 else first
@@ -164,7 +165,8 @@ class IkSolver:
                         f"no base placement reaches it ({result.message})")
 
     def solve(self, target: PoseTarget, seed_q: np.ndarray, *, touching: tuple = (),
-              attempts: int | None = None, collisions: bool = True) -> IkResult:
+              attempts: int | None = None, collisions: bool = True,
+              clearance: float | None = None) -> IkResult:
         """Joint positions putting the tool at `target`, starting from `seed_q` (full q).
 
         `touching`: bodies the tool may touch at this pose (the button, the grasped cup);
@@ -186,7 +188,8 @@ class IkSolver:
             attempts = attempts or self.attempts
             for attempt in range(attempts):
                 initial = seed_q if attempt == 0 else self._perturbed(seed_q)
-                ok, q, message = self._solve_once(target, seed_q, initial, collisions)
+                ok, q, message = self._solve_once(target, seed_q, initial, collisions,
+                                                  clearance)
                 if ok:
                     elapsed = time.perf_counter() - started
                     if collisions:
@@ -222,7 +225,8 @@ class IkSolver:
         return lo, hi
 
     def _solve_once(self, target: PoseTarget, seed_q: np.ndarray, initial_q: np.ndarray,
-                    min_distance: bool = True) -> tuple[bool, np.ndarray, str]:
+                    min_distance: bool = True,
+                    clearance: float | None = None) -> tuple[bool, np.ndarray, str]:
         from pydrake.multibody.inverse_kinematics import InverseKinematics
         from pydrake.solvers import Solve
 
@@ -260,8 +264,9 @@ class IkSolver:
                 world, np.asarray(target.fingers_perpendicular_to, float),
                 station.tool_frame, np.array([0, 1.0, 0]),
                 half - target.approach_tolerance, half + target.approach_tolerance)
-        if min_distance and self.min_distance > 0:
-            ik.AddMinimumDistanceLowerBoundConstraint(self.min_distance, 0.02)
+        distance = self.min_distance if clearance is None else clearance
+        if min_distance and distance > 0:
+            ik.AddMinimumDistanceLowerBoundConstraint(distance, 0.02)
         prog.SetInitialGuess(q, np.clip(initial_q, lower, upper))
         result = Solve(prog)
         solution = result.GetSolution(q)

@@ -44,6 +44,9 @@ class Keyframe:
     duration: float | None = None         # s; None: from the joint distance
     joint_offsets: tuple[tuple[str, float], ...] = ()   # added to the solved pose (turn a wrist)
     careful: bool = False                 # carrying something: half speed, so it does not slip
+    # m kept from the world at this pose (and, with move_base, at `base_for`); None: the IK's
+    # own 1 cm. Closer where the fingers work inside a pocket whose walls they must not touch.
+    clearance: float | None = None
 
 
 class MotionError(Exception):
@@ -176,7 +179,7 @@ def _placed(ctx: MotionContext, frame: Keyframe, q_full: np.ndarray) -> np.ndarr
     headings = tuple(dict.fromkeys((base_heading(ctx.station, q_full, targets[-1]),
                                     base_heading(ctx.station, q_full, targets[0]), start_yaw)))
     return _checked(ctx, frame, frame.target, ctx.ik.solve_placing_base(
-        targets, q_full, headings, touching=frame.touching))
+        targets, q_full, headings, touching=frame.touching, clearance=frame.clearance))
 
 
 def _straight_line(ctx: MotionContext, frame: Keyframe, q_full: np.ndarray) -> list[np.ndarray]:
@@ -186,7 +189,8 @@ def _straight_line(ctx: MotionContext, frame: Keyframe, q_full: np.ndarray) -> l
     solved, q = [], q_full
     for k in range(1, steps + 1):
         waypoint = replace(frame.target, position=tuple(start + (goal - start) * k / steps))
-        q = _checked(ctx, frame, waypoint, ctx.ik.solve(waypoint, q, touching=frame.touching))
+        q = _checked(ctx, frame, waypoint, ctx.ik.solve(waypoint, q, touching=frame.touching,
+                                                        clearance=frame.clearance))
         solved.append(q)
     return solved
 

@@ -117,9 +117,11 @@ PLACES = {"thermos_pot": [("cup", "beneath_spout")],
           "microwave": [("cup", "microwave_cavity")]}
 
 
+# Two worlds: every motion of the coffee maker and the microwave is played with physics by
+# the acceptance scenarios (tests/sim/test_sim_acceptance.py), and solving all their motions
+# here would take minutes; `models/check_reach.py worlds/*.yaml` checks them all.
 @pytest.mark.slow
-@pytest.mark.parametrize("world_name", ["thermos_pot", "coffee_maker", "microwave",
-                                        "test_unreachable"])
+@pytest.mark.parametrize("world_name", ["thermos_pot", "test_unreachable"])
 def test_every_motion_of_the_manifest_is_within_the_pr2s_reach(world_name, monkeypatch):
     # Every pose along each motion, and every segment collision-checked (check_reach solves
     # the primitives' own keyframes), not just the start poses.

@@ -70,6 +70,11 @@ def articulate(ctx: MotionContext, joint, *, raising: bool, threshold: float,
                contact: Contact) -> Effect:
     """Drive `joint` up (`raising`) past `threshold`, or down below it, by `contact`."""
     effect = attempt(lambda: _articulate(ctx, joint, raising, threshold, contact))
+    if not effect.ok and "keyframe" in effect.measured:
+        # Planned but refused before anything moved (a waypoint's IK jumped to another arm
+        # branch and the segment to it swept into the counter): plan once more; the IK's
+        # random restarts then give other solutions.
+        effect = attempt(lambda: _articulate(ctx, joint, raising, threshold, contact))
     if effect.ok or "extreme" not in effect.measured:
         return effect
     # The motion ran but the part did not end past the threshold (the opening fingers

@@ -43,6 +43,8 @@ OFF_SUPPORT = 0.03        # m the object must rise to count as picked
 SLIP = 0.02               # m the object may shift in the gripper while lifted
 UPRIGHT_DEG = 15.0
 SET_DOWN = -0.003              # m below the target height the tool goes before letting go
+POCKET_CLEARANCE = 0.003       # m the fingers keep from a receptacle's walls
+RELEASE_OPENING = 0.4          # rad: wide enough to let a cup go, narrow enough for a pocket
 INTO_APPROACH = 0.17           # m: an object put into a receptacle (a microwave) comes from
                                # this far in front, so the arm is clear of it before and after
 CORRECTION_TOLERANCE = 0.003   # m of horizontal miss left uncorrected before lowering
@@ -203,16 +205,20 @@ class PlaceWay:
     fingers_normal: np.ndarray | None
     level: np.ndarray
     from_above: bool
+    back: float = PRE_GRASP       # m in front of the target the approach starts
+
+    @classmethod
+    def candidates(cls, tool_target, approach, fingers_normal, level,
+                   from_above: bool) -> list[PlaceWay]:
+        """The ways to try, best first: into a receptacle from INTO_APPROACH in front (clear
+        of a cavity's front), then from PRE_GRASP (a pocket the arm reaches over)."""
+        backs = (INTO_APPROACH, PRE_GRASP) if from_above else (PRE_GRASP,)
+        return [cls(tool_target, approach, fingers_normal, level, from_above, b) for b in backs]
 
     @property
     def clearance(self) -> float:
         """m above the set-down height the object comes in at."""
         return 0.06 if self.from_above else 0.015
-
-    @property
-    def back(self) -> float:
-        """m in front of the target the approach starts."""
-        return INTO_APPROACH if self.from_above else PRE_GRASP
 
     def at(self, back: float = 0.0, up: float = 0.0, shift=np.zeros(3)) -> PoseTarget:
         """The tool pose `back` m before the target, `up` m above it, moved by `shift`."""
@@ -224,12 +230,15 @@ class PlaceWay:
     def frames(self, touching: tuple) -> list[Keyframe]:
         """Before the target (the base placed for all of it), over it, down onto it."""
         up = self.clearance
+        # Into a receptacle the fingers pass its walls closely (never touching them).
+        near = POCKET_CLEARANCE if self.from_above else None
         return [Keyframe("before the target", self.at(back=self.back, up=up), move_base=True,
                          base_for=(self.at(up=up), self.at(up=SET_DOWN)), touching=touching,
-                         careful=True),
+                         careful=True, clearance=near),
                 Keyframe("over the target" if self.from_above else "slide in", self.at(up=up),
-                         touching=touching, careful=True),
-                Keyframe("lower", self.at(up=SET_DOWN), touching=touching, careful=True)]
+                         touching=touching, careful=True, clearance=near),
+                Keyframe("lower", self.at(up=SET_DOWN), touching=touching, careful=True,
+                         clearance=near)]
 
 
 def place(ctx: MotionContext, body, target, region, *, from_above: bool = False,
@@ -256,10 +265,13 @@ def _place(ctx, body, target, region, from_above, near, upright_deg) -> Effect:
     level = (level / np.linalg.norm(level) if np.linalg.norm(level) > 0.2
              else horizontal_approach(station, tool_target))
 
-    way = PlaceWay(tool_target, approach, fingers_normal, level, from_above)
-    at, clearance, back = way.at, way.clearance, way.back
     touching = (body, *near)
-    run_keyframes(ctx, way.frames(touching)[:2])
+    way, knots = first_reachable(
+        ctx, PlaceWay.candidates(tool_target, approach, fingers_normal, level, from_above),
+        lambda w: w.frames(touching)[:2])
+    play_knots(ctx, knots)
+    at, clearance, back = way.at, way.clearance, way.back
+    pocket = POCKET_CLEARANCE if from_above else None
     # Measured correction: the arm's tracking error and the grasp's give shift the object by
     # a centimetre or two; move the tool by what the object still misses before lowering.
     shift = np.zeros(3)
@@ -270,20 +282,21 @@ def _place(ctx, body, target, region, from_above, near, upright_deg) -> Effect:
             break
         try:
             run_keyframes(ctx, [Keyframe("correct", at(up=clearance, shift=shift + miss),
-                                         touching=touching, careful=True)])
+                                         touching=touching, careful=True, clearance=pocket)])
         except MotionError:
             break       # set down uncorrected: the region check below still measures it
         shift = shift + miss
     run_keyframes(ctx, [
         # Down onto the support (a little into it: the grasp gives) so the support's friction
         # holds the object while the fingers open, instead of a finger dragging it along.
-        Keyframe("lower", at(up=SET_DOWN, shift=shift), touching=touching, careful=True),
-        Keyframe("release", gripper=GRIPPER_OPEN, duration=1.0),
+        Keyframe("lower", at(up=SET_DOWN, shift=shift), touching=touching, careful=True,
+                 clearance=pocket),
+        Keyframe("release", gripper=RELEASE_OPENING, duration=1.0),
     ])
     ctx.checks.release()
     # Out the way it came in: up clear of the object, then back along the approach.
     run_keyframes(ctx, [
-        Keyframe("lift off", at(up=clearance, shift=shift), touching=touching),
+        Keyframe("lift off", at(up=clearance, shift=shift), touching=touching, clearance=pocket),
         Keyframe("retreat", at(back=back, up=clearance, shift=shift), touching=near),
     ])
     station.settle(0.3)
