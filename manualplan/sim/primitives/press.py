@@ -19,11 +19,14 @@ STANDOFF = 0.05          # m in front of the button before and after a press
 OVERSHOOT = 0.008        # m pushed beyond the full travel (the button's end stop takes the rest)
 
 
-def fingertip_target(point, direction, depth: float, tilt: float = 0.08) -> PoseTarget:
+def fingertip_target(point, direction, depth: float, tilt: float = 0.08,
+                     fingers_level: bool = False) -> PoseTarget:
     """Put the closed fingertips' front `depth` m past `point` along `direction`, the
-    gripper pointing along `direction` within `tilt` rad."""
+    gripper pointing along `direction` within `tilt` rad (`fingers_level`: the fingers side
+    by side, not one above the other)."""
     p = np.asarray(point, float) + direction * depth
     return PoseTarget(tuple(p), approach=tuple(direction), approach_tolerance=tilt,
+                      fingers_perpendicular_to=(0.0, 0.0, 1.0) if fingers_level else None,
                       tool_point=(FINGERTIP_FRONT, 0.0, 0.0))
 
 
@@ -31,8 +34,10 @@ def press_frames(joint, point, direction, depth: float, first: bool = True) -> l
     """The keyframes of one press at `point` (world) along `direction`, the fingertips
     `depth` m in: to the standoff (`first`: with the base placed for the press), in, hold,
     back out to the standoff."""
-    standoff = fingertip_target(point, direction, -STANDOFF)
-    pressed = fingertip_target(point, direction, depth)
+    # Fingers one above the other, the upper one's link rises behind the tip into what is
+    # above the key (the microwave's timer knob, 2.5 cm over its start button): keep them level.
+    standoff = fingertip_target(point, direction, -STANDOFF, fingers_level=True)
+    pressed = fingertip_target(point, direction, depth, fingers_level=True)
     # Pressed in, the fingertips meet the button and the face around it.
     touching = (joint.child_body(), joint.parent_body())
     frames = [Keyframe("press", pressed, duration=0.5, touching=touching),
