@@ -66,6 +66,7 @@ def rounded(value: float, digits: int = 4) -> float:
 
 
 SUPPORT_PROBE = 0.005   # m under a region's centre where its supporting surface is looked for
+SPOT_GRID = 0.05        # m between the spots tried when a region's centre is taken
 
 
 @dataclass(frozen=True)
@@ -137,6 +138,41 @@ class LiveWorld:
         if not candidates:
             return plant.world_body()
         return plant.get_body(BodyIndex(min(candidates)[1]))
+
+    def free_spot(self, region: RegionInWorld, body) -> np.ndarray:
+        """Where in `region` the free `body` can be set down: the region's centre unless
+        something stands there (a counter's centre under the appliance on it), else the free
+        spot nearest the centre on a `SPOT_GRID` grid, the body's footprint inside the box.
+        A spot is free when no geometry but the support's, the body's own and the robot's is
+        within the body's radius of its axis, from its bottom to its top."""
+        radius, height = footprint(self.station, body)
+        support = self.support_of(region.region)
+        centre = region.center_W()
+        if self._clear(centre, radius, height, (body, support)):
+            return centre
+        half = np.asarray(region.region.size, float)[:2] / 2 - radius
+        if np.any(half < 0):
+            return centre
+        xs, ys = (np.arange(-h, h + 1e-9, SPOT_GRID) if h > 0 else np.zeros(1) for h in half)
+        X_WF = region.X_WF
+        local = np.asarray(region.region.center, float)
+        spots = [X_WF.multiply(local + [x, y, 0.0]) for x in xs for y in ys]
+        spots.sort(key=lambda p: float(np.linalg.norm(p - centre)))
+        return next((p for p in spots if self._clear(p, radius, height, (body, support))), centre)
+
+    def _clear(self, p_W, radius: float, height: float, own: tuple) -> bool:
+        station = self.station
+        plant, inspector = station.plant, station.scene_graph.model_inspector()
+        query = station.scene_graph.get_query_output_port().Eval(
+            station.scene_graph.GetMyContextFromRoot(station.context))
+        reach = min(radius, height / 2)
+        mine = {int(b.index()) for b in own}
+        for z in np.linspace(reach, height - reach, 3):
+            for found in query.ComputeSignedDistanceToPoint(p_W + [0.0, 0.0, z], reach):
+                other = plant.GetBodyFromFrameId(inspector.GetFrameId(found.id_G))
+                if other.model_instance() != station.robot and int(other.index()) not in mine:
+                    return False
+        return True
 
     def position(self, element: Element) -> np.ndarray:
         """Where the element's body (its origin) is in the world now."""
@@ -211,3 +247,27 @@ class Primitive(ABC):
         `run`: the executor checks these again after every later step and at the end.
         None by default: a press is over when the key springs back."""
         return ()
+
+
+def footprint(station: Station, body) -> tuple[float, float]:
+    """(the radius around its origin's vertical axis, the height above its origin) of a body's
+    collision geometry; boxes, cylinders and spheres measured, anything else as a 5 cm
+    sphere."""
+    from pydrake.geometry import Box, Cylinder, Sphere
+
+    inspector = station.scene_graph.model_inspector()
+    radius = height = 0.0
+    for g in station.plant.GetCollisionGeometriesForBody(body):
+        shape, X_BG = inspector.GetShape(g), inspector.GetPoseInFrame(g)
+        if isinstance(shape, Box):
+            r, h = np.hypot(shape.width(), shape.depth()) / 2, shape.height() / 2
+        elif isinstance(shape, Cylinder):
+            r, h = shape.radius(), shape.length() / 2
+        elif isinstance(shape, Sphere):
+            r = h = shape.radius()
+        else:
+            r = h = 0.05
+        p = X_BG.translation()
+        radius = max(radius, float(np.hypot(p[0], p[1])) + r)
+        height = max(height, float(p[2]) + h)
+    return radius, height

@@ -401,7 +401,8 @@ class PutDown(Primitive):
         into = relation_key(task.step.location.relation) == "in"
         # Only the surface the object is set down on may be touched; the rest of the
         # appliance (its walls, a raised facing) is kept clear of like everything else.
-        effect = place(task.motion, live.body(element.body), region.center_W(), region,
+        body = live.body(element.body)
+        effect = place(task.motion, body, live.free_spot(region, body), region,
                        from_above=into, near=(live.support_of(region.region),))
         if effect.ok:
             task.gripper.holding = None
