@@ -26,6 +26,10 @@ CAREFUL_SPEED = 0.5      # share of the speeds while carrying an object
 TORSO_SPEED = 0.05       # m/s: the torso lift is heavy and slow to track
 MIN_SEGMENT = 0.4        # s
 STRAIGHT_STEP = 0.03     # m between IK waypoints of a straight tool move
+# ... and of one kept closer to the world than the IK's own clearance (into a pocket): between
+# waypoints the wrist may turn by the approach tolerance, and 3 cm apart a finger 10 cm out
+# swept 5 mm, through a 3 mm clearance into the pocket's wall.
+CLOSE_STEP = 0.01
 
 
 @dataclass(frozen=True)
@@ -185,7 +189,8 @@ def _placed(ctx: MotionContext, frame: Keyframe, q_full: np.ndarray) -> np.ndarr
 def _straight_line(ctx: MotionContext, frame: Keyframe, q_full: np.ndarray) -> list[np.ndarray]:
     start = ctx.ik.tool_position(q_full, frame.target.tool_point)
     goal = np.asarray(frame.target.position, float)
-    steps = max(1, int(np.ceil(np.linalg.norm(goal - start) / STRAIGHT_STEP)))
+    step = STRAIGHT_STEP if frame.clearance is None else CLOSE_STEP
+    steps = max(1, int(np.ceil(np.linalg.norm(goal - start) / step)))
     solved, q = [], q_full
     for k in range(1, steps + 1):
         waypoint = replace(frame.target, position=tuple(start + (goal - start) * k / steps))
