@@ -115,11 +115,13 @@ class IkSolver:
                 for g in plant.GetCollisionGeometriesForBody(body)]
 
     def solve_placing_base(self, targets, seed_q: np.ndarray, heading, *,
-                           touching: tuple = (), clearance: float | None = None) -> IkResult:
+                           touching: tuple = (), clearance: float | None = None,
+                           path_free=None) -> IkResult:
         """Stand the base where every pose in `targets` (one PoseTarget or several) is within
         comfortable reach, facing `heading` (rad, world yaw); tries the base offsets in order
         and returns the solution for the first target. `heading` may be several yaws, tried
-        in order."""
+        in order. `path_free(qs)`, if given, must accept the solved poses in order (the path
+        between them clear), or the next stance is tried."""
         targets = (targets,) if isinstance(targets, PoseTarget) else tuple(targets)
         started = time.perf_counter()
         result = first = None
@@ -145,6 +147,7 @@ class IkSolver:
                 result = IkResult(False, quick.q, 0.0, quick.attempts,
                                   "the position or orientation is out of reach")
                 continue
+            chain = []
             for k, target in enumerate(targets):
                 # Where the robot goes now (the stance) keeps clear of the fixed world; only
                 # the later poses may touch what the motion touches (a free object in hand
@@ -156,6 +159,13 @@ class IkSolver:
                     break
                 first = result if k == 0 else first
                 q = result.q
+                chain.append(q)
+            if result.ok and path_free is not None and not path_free(chain):
+                # Every pose reachable, but from this stance the arm flips between two of
+                # them through the world (an elbow down into the counter as a door swings).
+                result = IkResult(False, q, 0.0, result.attempts,
+                                  "the arm would sweep into the world between its poses")
+                continue
             if result.ok:
                 break
         elapsed = time.perf_counter() - started

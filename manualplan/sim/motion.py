@@ -51,6 +51,9 @@ class Keyframe:
     # m kept from the world at this pose (and, with move_base, at `base_for`); None: the IK's
     # own 1 cm. Closer where the fingers work inside a pocket whose walls they must not touch.
     clearance: float | None = None
+    # With move_base: the stance must also let the arm go from each `base_for` pose to the
+    # next without sweeping into the world (a held handle's arc), not only reach each one.
+    whole_path: bool = False
 
 
 class MotionError(Exception):
@@ -182,8 +185,18 @@ def _placed(ctx: MotionContext, frame: Keyframe, q_full: np.ndarray) -> np.ndarr
     start_yaw = ctx.station.config.robot_base[2]
     headings = tuple(dict.fromkeys((base_heading(ctx.station, q_full, targets[-1]),
                                     base_heading(ctx.station, q_full, targets[0]), start_yaw)))
+    station = ctx.station
+    like = station.commanded_positions()
+
+    def path_free(chain) -> bool:
+        # The poses after the stance, as the motion will follow them (the part's path).
+        postures = [station.actuated_from_full(q, like=like) for q in chain[1:]]
+        return all(ctx.checks.collision(a, b, frame.touching, contact=True) is None
+                   for a, b in zip(postures, postures[1:]))
+
     return _checked(ctx, frame, frame.target, ctx.ik.solve_placing_base(
-        targets, q_full, headings, touching=frame.touching, clearance=frame.clearance))
+        targets, q_full, headings, touching=frame.touching, clearance=frame.clearance,
+        path_free=path_free if frame.whole_path else None))
 
 
 def _straight_line(ctx: MotionContext, frame: Keyframe, q_full: np.ndarray) -> list[np.ndarray]:

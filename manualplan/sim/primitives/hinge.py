@@ -72,9 +72,10 @@ def articulate(ctx: MotionContext, joint, *, raising: bool, threshold: float,
     effect = attempt(lambda: _articulate(ctx, joint, raising, threshold, contact))
     if not effect.ok and "keyframe" in effect.measured:
         # Planned but refused before anything moved (a waypoint's IK jumped to another arm
-        # branch and the segment to it swept into the counter): plan once more; the IK's
-        # random restarts then give other solutions.
-        effect = attempt(lambda: _articulate(ctx, joint, raising, threshold, contact))
+        # branch and the segment to it swept into the counter): plan once more with waypoints
+        # half as far apart, each seeded closer to the last, so the arm keeps to one branch.
+        effect = attempt(lambda: _articulate(ctx, joint, raising, threshold, contact,
+                                             WAYPOINT_STEP / 2))
     if effect.ok or "extreme" not in effect.measured:
         return effect
     # The motion ran but the part did not end past the threshold (the opening fingers
@@ -120,7 +121,8 @@ def already_there(ctx: MotionContext, joint, raising: bool, threshold: float,
                   f"already {word} ({start:.2f}; {word} from {threshold:.2f})", already=True)
 
 
-def _articulate(ctx, joint, raising, threshold, contact: Contact) -> Effect:
+def _articulate(ctx, joint, raising, threshold, contact: Contact,
+                step: float = WAYPOINT_STEP) -> Effect:
     station = ctx.station
     read = lambda: station.joint_position(joint.name(), joint.model_instance())  # noqa: E731
     start = read()
@@ -130,7 +132,7 @@ def _articulate(ctx, joint, raising, threshold, contact: Contact) -> Effect:
         a = read()
         extreme[0] = max(extreme[0], a) if raising else min(extreme[0], a)
 
-    stance, frames = articulation_frames(ctx, joint, raising, threshold, contact, start)
+    stance, frames = articulation_frames(ctx, joint, raising, threshold, contact, start, step)
     knots = solve_keyframes(ctx, [stance, *frames])   # all reachable before anything moves
     # The stance move (with the transit's via postures before it), the path, then backing
     # off, solved again from where the part ended (the checks see the part where it is).
@@ -141,7 +143,7 @@ def _articulate(ctx, joint, raising, threshold, contact: Contact) -> Effect:
     else:
         # The stance move brushed the part (an arm coming out from under a raised facing):
         # plan the contact and the path again from where the part is now.
-        _, frames = articulation_frames(ctx, joint, raising, threshold, contact, read())
+        _, frames = articulation_frames(ctx, joint, raising, threshold, contact, read(), step)
         run_keyframes(ctx, frames[:-1], monitor=watch)
     station.settle(0.3, monitor=watch)
     run_keyframes(ctx, frames[-1:], monitor=watch, leaving=frames[-2].touching)
@@ -156,11 +158,13 @@ def _articulate(ctx, joint, raising, threshold, contact: Contact) -> Effect:
                                    f"{threshold:.2f} (reached {extreme[0]:.2f} on the way)")
 
 
-def articulation_frames(ctx, joint, raising, threshold, contact: Contact, start):
+def articulation_frames(ctx, joint, raising, threshold, contact: Contact, start,
+                        step: float = WAYPOINT_STEP):
     """(the stance keyframe before the handle or push point, the keyframes after it, ending
-    with backing off) for moving `joint` from `start` past `threshold`."""
+    with backing off) for moving `joint` from `start` past `threshold`, waypoints `step`
+    apart."""
     goal = joint_goal(joint, raising, threshold)
-    steps = max(2, int(np.ceil(abs(goal - start) / WAYPOINT_STEP)))
+    steps = max(2, int(np.ceil(abs(goal - start) / step)))
     values = np.linspace(start, goal, steps + 1)
     frame, vector, use_handle = contact.frame, contact.vector, contact.by == "handle"
     poses = [frame_pose_at(ctx, frame, joint, v) for v in values]
@@ -179,7 +183,7 @@ def articulation_frames(ctx, joint, raising, threshold, contact: Contact, start)
                               approach_tolerance=tolerance)
         stance = Keyframe("before the handle", at(poses[0], STANDOFF), GRIPPER_OPEN,
                           move_base=True, base_for=tuple(at(X, tolerance=HELD_TILT) for X in poses),
-                          touching=touching)
+                          touching=touching, whole_path=True)
         frames = [Keyframe("grasp the handle", at(poses[0]), GRIPPER_OPEN, touching=touching),
                   Keyframe("close on the handle", gripper=GRIPPER_CLOSED, duration=0.6)]
         frames += [Keyframe(f"move to {v:.2f}", at(X, tolerance=HELD_TILT), duration=segment,
