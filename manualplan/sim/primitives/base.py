@@ -67,6 +67,7 @@ def rounded(value: float, digits: int = 4) -> float:
 
 SUPPORT_PROBE = 0.005   # m under a region's centre where its supporting surface is looked for
 SPOT_GRID = 0.05        # m between the spots tried when a region's centre is taken
+SPOT_ROOM = 0.05        # m kept free around the object at such a spot, for the gripper
 
 
 @dataclass(frozen=True)
@@ -142,9 +143,10 @@ class LiveWorld:
     def free_spot(self, region: RegionInWorld, body) -> np.ndarray:
         """Where in `region` the free `body` can be set down: the region's centre unless
         something stands there (a counter's centre under the appliance on it), else the free
-        spot nearest the centre on a `SPOT_GRID` grid, the body's footprint inside the box.
-        A spot is free when no geometry but the support's, the body's own and the robot's is
-        within the body's radius of its axis, from its bottom to its top."""
+        spot nearest the centre on a `SPOT_GRID` grid, the body's footprint inside the box and
+        `SPOT_ROOM` around it for the fingers. A spot is free when no geometry but the
+        support's, the body's own and the robot's is within the body's radius (and that room)
+        of its axis, from its bottom to its top."""
         radius, height = footprint(self.station, body)
         support = self.support_of(region.region)
         centre = region.center_W()
@@ -158,9 +160,10 @@ class LiveWorld:
         local = np.asarray(region.region.center, float)
         spots = [X_WF.multiply(local + [x, y, 0.0]) for x in xs for y in ys]
         spots.sort(key=lambda p: float(np.linalg.norm(p - centre)))
-        return next((p for p in spots if self._clear(p, radius, height, (body, support))), centre)
+        return next((p for p in spots
+                     if self._clear(p, radius, height, (body, support), SPOT_ROOM)), centre)
 
-    def _clear(self, p_W, radius: float, height: float, own: tuple) -> bool:
+    def _clear(self, p_W, radius: float, height: float, own: tuple, room: float = 0.0) -> bool:
         station = self.station
         plant, inspector = station.plant, station.scene_graph.model_inspector()
         query = station.scene_graph.get_query_output_port().Eval(
@@ -168,7 +171,7 @@ class LiveWorld:
         reach = min(radius, height / 2)
         mine = {int(b.index()) for b in own}
         for z in np.linspace(reach, height - reach, 3):
-            for found in query.ComputeSignedDistanceToPoint(p_W + [0.0, 0.0, z], reach):
+            for found in query.ComputeSignedDistanceToPoint(p_W + [0.0, 0.0, z], reach + room):
                 other = plant.GetBodyFromFrameId(inspector.GetFrameId(found.id_G))
                 if other.model_instance() != station.robot and int(other.index()) not in mine:
                     return False
