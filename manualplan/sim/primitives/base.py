@@ -143,23 +143,25 @@ class LiveWorld:
     def free_spot(self, region: RegionInWorld, body) -> np.ndarray:
         """Where in `region` the free `body` can be set down: the region's centre unless
         something stands there (a counter's centre under the appliance on it), else the free
-        spot nearest the centre on a `SPOT_GRID` grid, the body's footprint inside the box and
-        `SPOT_ROOM` around it for the fingers. A spot is free when no geometry but the
-        support's, the body's own and the robot's is within the body's radius (and that room)
-        of its axis, from its bottom to its top."""
+        spot nearest the robot on a `SPOT_GRID` grid, with `SPOT_ROOM` around the body's
+        footprint, inside the box and clear of the rest for the fingers. A spot is free when
+        no geometry but the support's, the body's own and the robot's is that near its axis,
+        from its bottom to its top."""
         radius, height = footprint(self.station, body)
         support = self.support_of(region.region)
         centre = region.center_W()
         if self._clear(centre, radius, height, (body, support)):
             return centre
-        half = np.asarray(region.region.size, float)[:2] / 2 - radius
+        half = np.asarray(region.region.size, float)[:2] / 2 - radius - SPOT_ROOM
         if np.any(half < 0):
             return centre
         xs, ys = (np.arange(-h, h + 1e-9, SPOT_GRID) if h > 0 else np.zeros(1) for h in half)
-        X_WF = region.X_WF
         local = np.asarray(region.region.center, float)
-        spots = [X_WF.multiply(local + [x, y, 0.0]) for x in xs for y in ys]
-        spots.sort(key=lambda p: float(np.linalg.norm(p - centre)))
+        spots = [region.X_WF.multiply(local + [x, y, 0.0]) for x in xs for y in ys]
+        # Nearest the robot: the arm reaches across the counter, not round the appliance.
+        base = self.station.body_pose(self.station.plant.GetBodyByName(
+            "base_link", self.station.robot)).translation()
+        spots.sort(key=lambda p: float(np.linalg.norm((p - base)[:2])))
         return next((p for p in spots
                      if self._clear(p, radius, height, (body, support), SPOT_ROOM)), centre)
 

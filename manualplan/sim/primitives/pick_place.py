@@ -44,7 +44,7 @@ SLIP = 0.02               # m the object may shift in the gripper while lifted
 UPRIGHT_DEG = 15.0
 SET_DOWN = -0.003              # m below the target height the tool goes before letting go
 POCKET_CLEARANCE = 0.003       # m the fingers keep from a receptacle's walls
-RELEASE_OPENING = 0.4          # rad: wide enough to let a cup go, narrow enough for a pocket
+POCKET_RELEASE = 0.4           # rad: wide enough to let a pod go, narrow enough for its pocket
 INTO_APPROACH = 0.17           # m: an object put into a receptacle (a microwave) comes from
                                # this far in front, so the arm is clear of it before and after
 CORRECTION_TOLERANCE = 0.003   # m of horizontal miss left uncorrected before lowering
@@ -291,7 +291,10 @@ def _place(ctx, body, target, region, from_above, near, upright_deg) -> Effect:
         # holds the object while the fingers open, instead of a finger dragging it along.
         Keyframe("lower", at(up=SET_DOWN, shift=shift), touching=touching, careful=True,
                  clearance=pocket),
-        Keyframe("release", gripper=RELEASE_OPENING, duration=1.0),
+        # Set down level (under a spout), the fingers open wide: at 0.4 rad the cup caught on
+        # one as the gripper slid back out, and came out of the region with it.
+        Keyframe("release", gripper=POCKET_RELEASE if from_above else GRIPPER_OPEN,
+                 duration=1.0),
     ])
     ctx.checks.release()
     # Out the way it came in: up clear of the object, then back along the approach.
