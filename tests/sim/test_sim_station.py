@@ -61,3 +61,23 @@ def test_a_world_drive_pushes_its_joint(station):
     station.set_drive("push", None)
     assert station.drives == {}
     assert station.body_pose(cup).translation()[0] > before + 0.01
+
+
+def test_a_set_down_spot_is_the_regions_centre_unless_something_stands_there():
+    from manualplan.sim.primitives.base import LiveWorld, footprint
+    world = load_world(world_file("microwave"))
+    station = Station(world.directives_yaml(), StationConfig(
+        drake_models=DRAKE_MODELS, robot_base=world.robot_base,
+        robot_joints=world.robot_joints), dict(world.packages))
+    live = LiveWorld(world, station)
+    cup = live.body(world.element("cup").body)
+    assert footprint(station, cup) == pytest.approx((0.032, 0.1))
+    cavity = live.region(next(r for r in world.regions if r.name == "microwave_cavity"))
+    assert np.allclose(live.free_spot(cavity, cup), cavity.center_W())
+    # The counter's centre is under the microwave: the spot is in front of it, on the
+    # counter, nearer the robot, with room for the fingers.
+    counter = live.region(next(r for r in world.regions if r.name == "counter_top"))
+    spot = live.free_spot(counter, cup)
+    oven_front = station.body_pose(live.body(world.element("microwave oven").body)).translation()[0] - 0.18
+    assert counter.contains(spot) and spot[0] < oven_front - 0.032 - 0.05
+    assert np.linalg.norm(spot[:2]) < np.linalg.norm(counter.center_W()[:2])
