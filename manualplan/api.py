@@ -17,13 +17,12 @@ point at), never tracebacks from deep inside a stage.
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Union
 
-from manualplan.errors import ManualplanError, SourceError
+from manualplan.errors import ManualplanError
 
 if TYPE_CHECKING:
     from manualplan.parse import ParsedSentence, ParserBackend
@@ -37,8 +36,8 @@ Manual = Union[str, bytes, os.PathLike]
 
 
 class NoSentencesError(ManualplanError):
-    """The manual holds no sentence to parse or compile: it is empty, or its one line reads
-    as a title. `source` names it."""
+    """The manual holds no sentence to parse or compile: it is empty, or its lines read as a
+    title and headings. `source` names it."""
 
     def __init__(self, source: str, title: str | None, text: str):
         self.source = source
@@ -47,6 +46,14 @@ class NoSentencesError(ManualplanError):
 
 def no_sentences_message(source: str, title: str | None, text: str) -> str:
     """Why a manual gave no sentences (parse, compile and the API say the same)."""
+    from manualplan.text import segment
+
+    headings = [h.text for h in segment(text, source).headings]
+    if headings:
+        named = ", ".join(repr(h) for h in ([title] if title else []) + headings[:3])
+        more = f" and {len(headings) - 3} more" if len(headings) > 3 else ""
+        return (f"no sentences in {source}: every line reads as a title or a heading ({named}"
+                f"{more}); end a line with '.' to parse it as a sentence")
     if title:
         hint = ""
         if source == "<string>" and Path(title).is_file():
@@ -175,24 +182,23 @@ def parser_options(parser: str | ParserBackend, stanza_dir: str | os.PathLike | 
 
 
 def load_plan(path: str | os.PathLike) -> Plan:
-    """The plan in a `manualplan.plan/1` JSON file (what `compile --format json` writes)."""
+    """The plan in a `manualplan.plan/2` (or /1) JSON file, what `compile --format json`
+    writes, checked against the plan schema."""
     from manualplan.io import read_text
 
     return plan_from_json(read_text(path), os.fspath(path))
 
 
 def plan_from_json(text: str, source: str) -> Plan:
-    """The plan in JSON `text`; a SourceError at the line and column where the JSON breaks."""
-    from manualplan.plan.model import Plan
+    """The plan in JSON `text`, checked against the plan schema; a SourceError at the line
+    and column of each problem (where the JSON breaks, or an item the schema refuses)."""
+    from manualplan.plan.reading import check_times, plan_from_text
 
     if not text.strip():
         raise ManualplanError(f"{source}: empty, not a plan")
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise SourceError(f"not valid JSON: {e.msg}", source=source, text=text, line=e.lineno,
-                          column=e.colno) from None
-    return Plan.from_json(data)
+    plan = plan_from_text(text, source)
+    check_times(plan)
+    return plan
 
 
 def looks_like_json(text: str, source: str) -> bool:

@@ -37,8 +37,11 @@ def run(args: argparse.Namespace) -> int:
     from manualplan.api import NoSentencesError
     from manualplan.cli.progress import Progress
     from manualplan.cli.shared import load_compiler
-    from manualplan.io import read_input, write_text
+    from manualplan.errors import printable
+    from manualplan.io import check_output_path, read_input, write_text
 
+    if args.output:     # before the work: a bad -o found after parsing loses it all
+        check_output_path(args.output, "-o", inputs=[args.file, args.rules])
     text, source = read_input(args.file)
     with Progress.for_command(args.quiet) as progress, progress.task(f"compiling {source}"):
         outcome = load_compiler(args).compile(text, source, trace=args.explain)
@@ -51,9 +54,9 @@ def run(args: argparse.Namespace) -> int:
         import yaml
         rendered = yaml.safe_dump(plan.to_json(), sort_keys=False, allow_unicode=True, width=100)
     else:
-        rendered = render_table(plan, text)
+        rendered = printable(render_table(plan, text))
     if args.explain:
-        sys.stderr.write(render_explanation(outcome) + "\n")
+        sys.stderr.write(printable(render_explanation(outcome)) + "\n")
     if args.output:
         write_text(args.output, rendered)
     else:

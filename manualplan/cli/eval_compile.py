@@ -12,6 +12,7 @@ from manualplan.cli.shared import add_compile_options, add_quiet
 
 # The regression manuals live in the checkout's tests, not in the installed package.
 DEFAULT_MANUALS = Path(__file__).resolve().parents[2] / "tests" / "data" / "manuals"
+HELDOUT = "heldout"
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -23,7 +24,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="directory of NAME.txt + NAME.expected.yaml (default: the regression "
                         "manuals, tests/data/manuals in the checkout)")
     add_compile_options(p)
-    p.add_argument("-v", "--verbose", action="store_true", help="list every miss and attribute error")
+    p.add_argument("--split", action="append", metavar="NAME",
+                   help="score only this split of a set (dev, heldout); repeatable")
+    p.add_argument("-v", "--verbose", action="store_true",
+                   help=f"list every miss and attribute error (never those of a split named "
+                        f"{HELDOUT!r}: it is there to be scored, not studied)")
     add_quiet(p)
     p.set_defaults(run=run)
 
@@ -46,6 +51,12 @@ def run(args: argparse.Namespace) -> int:
     if not splits:
         raise ManualplanError(f"{directory}: no NAME.txt with a NAME.expected.yaml beside it "
                               "(nor in its subdirectories)")
+    if args.split:
+        unknown = [name for name in args.split if name not in splits]
+        if unknown:
+            raise ManualplanError(f"{directory}: no split {unknown[0]!r} (it has "
+                                  f"{', '.join(splits)})")
+        splits = {name: manuals for name, manuals in splits.items() if name in args.split}
     compiler = load_compiler(args)
     every = []
     with Progress.for_command(args.quiet) as progress:
@@ -56,7 +67,11 @@ def run(args: argparse.Namespace) -> int:
             every += scores
             if len(splits) > 1:
                 out.write(f"== {split}\n")
-            write_scores(out, scores, args.verbose)
+            studied = args.verbose and split != HELDOUT
+            write_scores(out, scores, studied)
+            if args.verbose and not studied:
+                out.write(f"({split}: misses not listed; this split is scored, never "
+                          "studied)\n\n")
             out.flush()
     if len(splits) > 1:
         sys.stdout.write("== all\n")
@@ -100,13 +115,24 @@ def write_scores(out, scores, verbose: bool) -> None:
                 out.write(f"    spurious {_shown(key)}\n")
             for err in s.attribute_errors:
                 out.write(f"    attr     {err}\n")
+            for key in s.constraint_missing:
+                out.write(f"    missing prohibition  {_shown(key)}\n")
+            for key in s.constraint_spurious:
+                out.write(f"    spurious prohibition {_shown(key)}\n")
+            for where, head in s.check_missing:
+                out.write(f"    missing check  {_place(where)}: {head or '-'}\n")
+            for where, head in s.check_spurious:
+                out.write(f"    spurious check {_place(where)}: {head or '-'}\n")
     write_totals(out, scores)
 
 
 def _shown(key) -> str:
     where, action, head = key
-    place = f"line {-where}" if where < 0 else f"sentence {where}"
-    return f"{place}: {action} {head or '-'}"
+    return f"{_place(where)}: {action} {head or '-'}"
+
+
+def _place(where: int) -> str:
+    return f"line {-where}" if where < 0 else f"sentence {where}"
 
 
 def write_totals(out, scores) -> None:
@@ -133,34 +159,32 @@ def write_totals(out, scores) -> None:
 def load_expected(path: Path) -> dict:
     """An expected-plan file, checked: `steps:` and `constraints:` lists of
     `{sentence: N, action: VERB, object: HEAD?, ...}`; a clear error naming the file if not."""
-    import yaml
-
-    from manualplan.errors import ManualplanError, SourceError
+    from manualplan.errors import SourceError
     from manualplan.io import read_text
+    from manualplan.structured import load_yaml, yaml_item_node
 
     text = read_text(path)
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        problem = getattr(e, "problem", None) or str(e)
-        if mark is None:
-            raise ManualplanError(f"{path}: not valid YAML: {problem}") from None
-        raise SourceError(f"not valid YAML: {problem}", source=str(path), text=text,
-                          line=mark.line + 1, column=mark.column + 1) from None
+    data, root = load_yaml(text, str(path))
+
+    def error(where: tuple, message: str) -> SourceError:
+        node = yaml_item_node(root, where)
+        mark = node.start_mark if node is not None else None
+        return SourceError(message, source=str(path), text=text,
+                           line=mark.line + 1 if mark else 1, column=mark.column + 1 if mark else 1)
+
     data = {} if data is None else data
     if not isinstance(data, dict):
-        raise ManualplanError(f"{path}: expected a mapping with 'steps' (and 'constraints'), "
-                              f"got a {type(data).__name__}")
+        raise error((), f"expected a mapping with 'steps' (and 'constraints'), "
+                        f"got a {type(data).__name__}")
     for key in ("steps", "constraints", "checks"):
         items = data.get(key) or []
         if not isinstance(items, list):
-            raise ManualplanError(f"{path}: {key}: expected a list")
+            raise error((key,), f"{key}: expected a list")
         for i, item in enumerate(items):
             placed = isinstance(item, dict) and any(
                 isinstance(item.get(k), int) and not isinstance(item.get(k), bool)
                 for k in ("sentence", "line"))
             if not placed or (key != "checks" and "action" not in item):
-                raise ManualplanError(f"{path}: {key}[{i}]: expected {{sentence: N (or line: "
-                                      f"L), action: VERB, object: HEAD}}, got {item!r}")
+                raise error((key, i), f"{key}[{i}]: expected {{sentence: N (or line: L), "
+                                      f"action: VERB, object: HEAD}}, got {item!r}")
     return data

@@ -72,11 +72,19 @@ def compile_options(args: argparse.Namespace) -> dict[str, tuple[str, object]]:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Run `manualplan simulate` with the parsed `args`; the exit code."""
+    """Run `manualplan simulate` with the parsed `args`; the exit code (130 after Ctrl-C,
+    with the report of the steps done so far)."""
     from manualplan.api import looks_like_json, plan_of, station_config, world_of
     from manualplan.cli.progress import Progress
-    from manualplan.io import read_input, write_text
+    from manualplan.errors import printable
+    from manualplan.io import check_output_path, read_input, write_text
 
+    # Output paths are checked before the (long) run, whose report would be lost after it.
+    for option, path in (("-o", args.output), ("--record", args.record)):
+        if path:
+            check_output_path(path, option, inputs=[args.plan, args.world])
+    if args.output and args.record and Path(args.output).resolve() == Path(args.record).resolve():
+        raise ManualplanError(f"-o and --record name the same file, {args.output}")
     text, source = read_input(args.plan)
     is_plan = looks_like_json(text, source)
     options = compile_options(args)
@@ -93,10 +101,6 @@ def run(args: argparse.Namespace) -> int:
 
         # Unknown objects are reported before the (slow) scene is built.
         check_plan(world, plan, skip_unknown=args.skip_unknown)
-        if args.record:
-            record_to = Path(args.record)
-            if not record_to.parent.exists():
-                raise ManualplanError(f"--record {args.record}: no directory {record_to.parent}")
         meshcat = start_meshcat() if (args.meshcat or args.record) else None
         config = station_config(time_step=args.time_step, contact=args.contact,
                                 drake_models=args.drake_models, meshcat=meshcat)
@@ -109,12 +113,16 @@ def run(args: argparse.Namespace) -> int:
         executor.station.stop_recording()
         write_text(args.record, meshcat.StaticHtml())
         print(f"replay written to {args.record}", file=sys.stderr)
-    rendered = report.to_json_text() + "\n" if args.format == "json" else report.to_table() + "\n"
+    rendered = (report.to_json_text() if args.format == "json"
+                else printable(report.to_table())) + "\n"    # a plan's text may hold escape codes
     if args.output:
         write_text(args.output, rendered)
     else:
         sys.stdout.write(rendered)
         sys.stdout.flush()
+    if report.interrupted:
+        print("interrupted: the report covers the steps done before Ctrl-C", file=sys.stderr)
+        return 130
     if args.meshcat:
         keep_serving(meshcat)
     return 0 if report.ok else 1

@@ -16,6 +16,7 @@ import json
 import sys
 from pathlib import Path
 
+from manualplan.io import write_text
 from manualplan.plan.model import plan_schema
 
 SCHEMA_PATH = Path(__file__).with_name("plan.schema.json")
@@ -63,7 +64,7 @@ def publish(argv: list[str] | None, path: Path, text: str, regenerate: str, sour
             return 0
         print(f"{path}: out of date with {source}; run `{regenerate}`", file=sys.stderr)
         return 1
-    path.write_text(text, encoding="utf-8")
+    write_text(path, text)
     print(f"wrote {path}")
     return 0
 

@@ -125,7 +125,9 @@ class Executor:
         """Carry out the plan's steps in order (after checking its names, see `check_plan`);
         `on_step` sees each step's report as it is made. After every step the effects of
         the earlier ones are checked again, and once more at the end of the plan; the
-        plan's prohibitions are watched all along (`manualplan.sim.monitors`)."""
+        plan's prohibitions are watched all along (`manualplan.sim.monitors`). Ctrl-C ends
+        the run with the report of the steps done so far, the rest "not run", and
+        `interrupted` set."""
         check_plan(self.world, plan, self.skip_unknown)
         monitors = Monitors(plan, self.world, self.live)
         monitors.start()
@@ -137,23 +139,29 @@ class Executor:
     def _run(self, plan: Plan, monitors: Monitors, on_step) -> Report:
         outcomes: list[Outcome] = []
         ledger = Ledger()
-        failed = False
+        failed = interrupted = False
         for step in plan.steps:
-            if failed:
-                outcome = Outcome(self._report(step, Status.NOT_RUN, "an earlier step failed"))
+            if failed or interrupted:
+                why = "interrupted (Ctrl-C)" if interrupted else "an earlier step failed"
+                outcome = Outcome(self._report(step, Status.NOT_RUN, why))
             else:
                 monitors.step = step.id
-                outcome = self.carry_out(step)
-                failed = outcome.report.status is Status.FAILED
-                ledger.after_step(step.id, outcome.acted_on, outcome.lasting, self.live)
+                try:
+                    outcome = self.carry_out(step)
+                except KeyboardInterrupt:
+                    interrupted = True
+                    outcome = Outcome(self._report(step, Status.NOT_RUN, "interrupted (Ctrl-C)"))
+                else:
+                    failed = outcome.report.status is Status.FAILED
+                    ledger.after_step(step.id, outcome.acted_on, outcome.lasting, self.live)
             outcomes.append(outcome)
             if on_step is not None:
                 on_step(outcome.report)
         monitors.step = MONITORED_AFTER_LAST
-        return self.finish(plan, outcomes, ledger, monitors)
+        return self.finish(plan, outcomes, ledger, monitors, interrupted)
 
     def finish(self, plan: Plan, outcomes: list[Outcome], ledger: Ledger,
-               monitors: Monitors | None = None) -> Report:
+               monitors: Monitors | None = None, interrupted: bool = False) -> Report:
         """The report of the steps carried out so far: leave the world alone for a moment,
         check every effect that should still hold once more (the end-of-plan check), read
         the final state of every element a step acted on, and what became of each
@@ -168,7 +176,7 @@ class Executor:
         return Report.of(plan.source, str(self.world.path), steps,
                          {"time_step": cfg.time_step, "contact_model": cfg.contact_model},
                          tuple(self.motion.ik_times), final,
-                         monitors.reports() if monitors is not None else ())
+                         monitors.reports() if monitors is not None else (), interrupted)
 
     def carry_out(self, step: Step) -> Outcome:
         """Carry out one step: done, already done, or failed with its measured effect, or

@@ -111,12 +111,13 @@ class Report:
     final_state: tuple[ElementState, ...] = ()
     constraints: tuple[ConstraintReport, ...] = ()
     fast_forwarded: float | None = written_when_set()   # s of sim_time no physics ran
+    interrupted: bool = False       # Ctrl-C stopped the run: the steps after are "not run"
 
     @classmethod
     def of(cls, plan: str, world: str, steps: tuple[StepReport, ...],
            settings: dict[str, Any] | None = None, ik_times: tuple[float, ...] = (),
            final_state: tuple[ElementState, ...] = (),
-           constraints: tuple[ConstraintReport, ...] = ()) -> Report:
+           constraints: tuple[ConstraintReport, ...] = (), interrupted: bool = False) -> Report:
         """The report of these steps and constraints, with its totals."""
         sim_time = sum(s.sim_time for s in steps)
         wall_time = sum(s.wall_time for s in steps)
@@ -129,7 +130,7 @@ class Report:
                    dict(settings or {}), round(sim_time, 3), round(wall_time, 3),
                    round((sim_time - skipped) / wall_time, 3) if wall_time else None,
                    IkSummary.of(ik_times), tuple(steps), tuple(final_state), tuple(constraints),
-                   round(skipped, 3) if skipped else None)
+                   round(skipped, 3) if skipped else None, interrupted)
 
     @property
     def failed_step(self) -> StepReport | None:
@@ -180,6 +181,8 @@ class Report:
         if self.constraints:
             lines.append("\nprohibitions:")
             lines += [f"    {line}" for c in self.constraints for line in _constraint_lines(c)]
+        if self.interrupted:
+            lines.append("\ninterrupted (Ctrl-C): the steps after the last one done were not run")
         counts = ", ".join(f"{n} {k}" for k, n in self.counts.items() if n)
         broken = sum(c.verdict is Verdict.VIOLATED for c in self.constraints)
         if broken:

@@ -27,7 +27,7 @@ _SCAN = re.compile(r"""
   | (?P<dash>--+|[\u2012-\u2015\u2e3a\u2e3b\ufe58])
   | (?P<dquote>``|''|["\u201c\u201d\u201e\u201f\u00ab\u00bb\u301d\u301e])
   | (?P<squote>[`'\u2018\u201a\u201b\u2039\u203a])
-  | (?P<key><[^\W\d_][\w/+\-]*>)
+  | (?P<key><[^\W\d_][\w/+\-]*>|\[[^\W\d_][\w/+\-]+\])
   | (?P<other>\S)
 """, re.VERBOSE)
 
@@ -70,7 +70,7 @@ def tokenize(text: str, shade: str, start: int, end: int) -> list[Token]:
                 tokens.append(_token(text, lo, hi + 1))
             else:
                 tokens.extend(_word_tokens(text, shade, lo, hi))
-        elif kind == "key":     # "Press <START>": a key's name in angle brackets is one word
+        elif kind == "key":     # "Press <START>", "[MENU]": a key's name in brackets is one word
             tokens.append(Token(ptb_word(text[lo + 1:hi - 1]), text[lo:hi], (lo, hi)))
         elif kind == "ellipsis":
             tokens.append(Token("...", text[lo:hi], (lo, hi)))
@@ -86,7 +86,8 @@ def tokenize(text: str, shade: str, start: int, end: int) -> list[Token]:
 
 
 def _token(text: str, lo: int, hi: int) -> Token:
-    return Token(ptb_word(text[lo:hi]), text[lo:hi], (lo, hi))
+    original = text[lo:hi]
+    return Token(ptb_word(original), original, (lo, hi))
 
 
 def _period_follows(matches: list[re.Match], k: int) -> bool:
@@ -111,6 +112,8 @@ def _keeps_period(word: str, after: re.Match | None, shade: str) -> bool:
 
 def _word_tokens(text: str, shade: str, lo: int, hi: int) -> list[Token]:
     word = shade[lo:hi]
+    if "'" not in word and word[-3:].lower() != "not":     # no clitic to split off
+        return [_token(text, lo, hi)]
     m = _CLITIC.match(word) or _CANNOT.match(word)
     if m is None or not m.group(1).strip("'"):
         return [_token(text, lo, hi)]

@@ -94,7 +94,7 @@ def test_simulate_reads_a_plan_or_a_manual_from_stdin(stdin, capsys):
 @pytest.mark.parametrize("data, message", [
     (b"", "no sentences in <stdin>: the input is empty"),
     (b"Press the key.\x00\x01", "<stdin>: looks like a binary file"),
-    (b"Press the \xe9 key.", "<stdin>: not valid UTF-8 (byte 0xe9 at offset 10)"),
+    (b"Press the \xe9 key.", "<stdin>:1:11: error: not valid UTF-8 (byte 0xe9)"),
     (b"Dispensing water\n", "no sentences in <stdin>: its only line, 'Dispensing water', "
                             "reads as a title")])
 def test_bad_manual_on_stdin_is_a_clear_error(command, data, message, stdin, capsys):
@@ -110,7 +110,7 @@ def test_compile_from_a_pipe():
                           input="Press the red button.\n", capture_output=True, text=True,
                           cwd=REPO, timeout=300)
     assert done.returncode == 0, done.stderr
-    assert done.stdout.splitlines()[2].split() == ["1", "press", "button"]
+    assert done.stdout.splitlines()[2].split() == ["1", "press", "red", "button"]
 
 
 def test_a_terminal_on_stdin_is_told_how_to_end_it(stdin, monkeypatch, capsys):
