@@ -48,6 +48,7 @@ POCKET_RELEASE = 0.4           # rad: wide enough to let a pod go, narrow enough
 INTO_APPROACH = 0.17           # m: an object put into a receptacle (a microwave) comes from
                                # this far in front, so the arm is clear of it before and after
 CORRECTION_TOLERANCE = 0.003   # m of horizontal miss left uncorrected before lowering
+LEVEL_KINDS = ("region", "support")   # element kinds an object is set down on, never into
 
 
 def horizontal_approach(station, point) -> np.ndarray:
@@ -377,7 +378,8 @@ class PickUp(Primitive):
 
 class PutDown(Primitive):
     """place / insert a graspable object at the step's location (picked up first unless it
-    is in the gripper); into a receptacle ("in") it comes from above."""
+    is in the gripper); into a receptacle ("in" a receptacle or a fixed appliance's cavity)
+    it comes from above, onto anything else (in an area, on a surface, beneath) level."""
 
     kinds = (ActionKind.PLACE, ActionKind.INSERT)
     affordances = ("grasps",)
@@ -401,7 +403,11 @@ class PutDown(Primitive):
             picked = PICK_UP.run(task)
             if not picked.ok:
                 return picked
-        into = relation_key(task.step.location.relation) == "in"
+        # Into a receptacle (a pocket, a cavity) from above; "in" an area or on a surface
+        # ("in the dispense area", under a head it would hit from above) level.
+        named = live.world.resolve(task.step.location.object)
+        into = (relation_key(task.step.location.relation) == "in"
+                and named.kind not in LEVEL_KINDS)
         # Only the surface the object is set down on may be touched; the rest of the
         # appliance (its walls, a raised facing) is kept clear of like everything else.
         body = live.body(element.body)
