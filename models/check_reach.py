@@ -33,6 +33,7 @@ from manualplan.sim.motion import MotionError, solve_keyframes
 from manualplan.sim.primitives.hinge import Contact, articulation_frames, joint_goal
 from manualplan.sim.primitives.pick_place import (
     PlaceWay,
+    enters_from_above,
     grasp_option,
     grasp_poses,
     lift_frame,
@@ -113,15 +114,16 @@ def probes(ex: Executor, required_places: frozenset[tuple[str, str]] = frozenset
                     continue
                 seen.add((obj.name, region.name))
                 out.append(Probe(f"{obj.name} {relation} {holder.name}",
-                                 lambda o=obj, h=holder, r=region: set_down_frames(ex, o, h, r),
+                                 lambda o=obj, h=holder, rel=relation, r=region:
+                                 set_down_frames(ex, o, h, rel, r),
                                  required=(obj.name, region.name) in required_places,
                                  place=(obj.name, region.name)))
     return out
 
 
-def set_down_frames(ex: Executor, obj, holder, region) -> list:
-    """The keyframes setting `obj` down in `region` with its first grasp, as the place
-    primitive makes them (from above into a receptacle, level otherwise)."""
+def set_down_frames(ex: Executor, obj, holder, relation: str, region) -> list:
+    """The keyframes setting `obj` down `relation` the `holder` (in `region`) with its first
+    grasp, as the place primitive makes them (`enters_from_above` decides the way in)."""
     live, station = ex.live, ex.station
     option = grasp_option(live, obj, obj.grasps[0])
     target = live.region(region).center_W()
@@ -132,7 +134,7 @@ def set_down_frames(ex: Executor, obj, holder, region) -> list:
     level = approach.copy()
     level[2] = 0.0
     level = level / np.linalg.norm(level) if np.linalg.norm(level) > 0.2 else np.array([1.0, 0, 0])
-    from_above = holder.kind == "receptacle"
+    from_above = enters_from_above(relation, holder.kind)
     way = PlaceWay.candidates(target + option.offset, approach, option.fingers_normal, level,
                               from_above)[-1]
     return way.frames((live.body(obj.body), live.support_of(region)))

@@ -48,7 +48,6 @@ POCKET_RELEASE = 0.4           # rad: wide enough to let a pod go, narrow enough
 INTO_APPROACH = 0.17           # m: an object put into a receptacle (a microwave) comes from
                                # this far in front, so the arm is clear of it before and after
 CORRECTION_TOLERANCE = 0.003   # m of horizontal miss left uncorrected before lowering
-LEVEL_KINDS = ("region", "support")   # element kinds an object is set down on, never into
 
 
 def horizontal_approach(station, point) -> np.ndarray:
@@ -242,6 +241,13 @@ class PlaceWay:
                          clearance=near)]
 
 
+def enters_from_above(relation: str, kind: str) -> bool:
+    """Whether an object put `relation` an element of `kind` comes from above: into a
+    receptacle or a fixed appliance's cavity ("in"); "in" a mere area or on a surface ("in
+    the dispense area", under a head it would hit from above) it comes in level."""
+    return relation_key(relation) == "in" and kind not in ("region", "support")
+
+
 def place(ctx: MotionContext, body, target, region, *, from_above: bool = False,
           near: tuple = (), upright_deg: float = UPRIGHT_DEG) -> Effect:
     """Put the held `body` so its origin lands at `target` (world); check it rests in
@@ -403,11 +409,8 @@ class PutDown(Primitive):
             picked = PICK_UP.run(task)
             if not picked.ok:
                 return picked
-        # Into a receptacle (a pocket, a cavity) from above; "in" an area or on a surface
-        # ("in the dispense area", under a head it would hit from above) level.
         named = live.world.resolve(task.step.location.object)
-        into = (relation_key(task.step.location.relation) == "in"
-                and named.kind not in LEVEL_KINDS)
+        into = enters_from_above(task.step.location.relation, named.kind)
         # Only the surface the object is set down on may be touched; the rest of the
         # appliance (its walls, a raised facing) is kept clear of like everything else.
         body = live.body(element.body)
