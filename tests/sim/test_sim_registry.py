@@ -14,7 +14,7 @@ from manualplan.errors import ManualplanError
 from manualplan.plan.model import ActionKind, Step
 from manualplan.sim.primitives import Effect, Gripper, Primitive, Task
 from manualplan.sim.primitives.hinge import MoveJoint, contact_for
-from manualplan.sim.primitives.pick_place import PickUp, PutDown
+from manualplan.sim.primitives.pick_place import PickUp, PutDown, enters_from_above
 from manualplan.sim.primitives.press import PressButton
 from manualplan.sim.primitives.registry import (
     NOT_SIMULATED,
@@ -145,6 +145,17 @@ def cover_with(*, handle: bool, push: bool):
         text = text.replace("      push: {point: tank_cover_push_point, direction: [1, 0, 0]}\n",
                             "")
     return parse_world(text, Path("w.yaml")).element("Hot Water Tank cover").hinge
+
+
+def test_only_a_receptacle_or_an_appliances_cavity_is_entered_from_above():
+    w = load_world(world_file("coffee_maker"))
+    housing, area = w.element("K-Cup Assembly Housing"), w.element("dispense area")
+    oven = load_world(world_file("microwave")).element("microwave oven")
+    assert enters_from_above("into", housing.kind) and enters_from_above("in", oven.kind)
+    # In the dispense area, under the brewer's head, the cup comes in level.
+    assert not enters_from_above("in", area.kind)
+    assert not enters_from_above("on", housing.kind)
+    assert not enters_from_above("on", w.element("drip tray").kind)
 
 
 def test_a_part_is_opened_by_its_handle_and_closed_by_its_push_point():
