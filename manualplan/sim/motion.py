@@ -26,7 +26,7 @@ CAREFUL_SPEED = 0.5      # share of the speeds while carrying an object
 TORSO_SPEED = 0.05       # m/s: the torso lift is heavy and slow to track
 MIN_SEGMENT = 0.4        # s
 STRAIGHT_STEP = 0.03     # m between IK waypoints of a straight tool move
-# ... and of one given its own clearance (into a pocket, out from round a cup set down): between
+# ... and of one kept closer to the world than the IK's own clearance (into a pocket): between
 # waypoints the wrist may turn by the approach tolerance, and 3 cm apart a finger 10 cm out
 # swept 5 mm, through a 3 mm clearance into the pocket's wall.
 CLOSE_STEP = 0.01

@@ -44,10 +44,6 @@ SLIP = 0.02               # m the object may shift in the gripper while lifted
 UPRIGHT_DEG = 15.0
 SET_DOWN = -0.003              # m below the target height the tool goes before letting go
 POCKET_CLEARANCE = 0.003       # m the fingers keep from a receptacle's walls
-# m kept from the world backing out from round an object set down level: the IK's own, named
-# so the retreat is solved at close waypoints; at 3 cm apart the wrist's turn between them
-# swept a finger into the cup beneath the thermos spout and knocked it over.
-RETREAT_CLEARANCE = 0.01
 POCKET_RELEASE = 0.4           # rad: wide enough to let a pod go, narrow enough for its pocket
 INTO_APPROACH = 0.17           # m: an object put into a receptacle (a microwave) comes from
                                # this far in front, so the arm is clear of it before and after
@@ -311,8 +307,7 @@ def _place(ctx, body, target, region, from_above, near, upright_deg) -> Effect:
     # Out the way it came in: up clear of the object, then back along the approach.
     run_keyframes(ctx, [
         Keyframe("lift off", at(up=clearance, shift=shift), touching=touching, clearance=pocket),
-        Keyframe("retreat", at(back=back, up=clearance, shift=shift), touching=near,
-                 clearance=pocket if from_above else RETREAT_CLEARANCE),
+        Keyframe("retreat", at(back=back, up=clearance, shift=shift), touching=near),
     ])
     station.settle(0.3)
     pose = station.body_pose(body)
