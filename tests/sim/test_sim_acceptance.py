@@ -32,8 +32,8 @@ FINAL = {
 # A known defect, measured at the defaults: after the lid is opened and closed, the cup set
 # down level beneath the spout (a 3 cm region) is knocked over as the opened fingers back out
 # (tilt 90 deg, 5.6 cm from the target); Text 1, without the lid steps, sets it down upright.
-# Solving the retreat at 1 cm waypoints (not 3 cm) kept it upright here, but broke the
-# coffee maker's level set-downs; not merged.
+# Solving that retreat at 1 cm waypoints (not 3 cm) kept it upright here, but made the coffee
+# maker's acceptance scenario fail (not yet diagnosed), so it is not in.
 CUP_KNOCKED_OVER = pytest.mark.xfail(
     strict=True, reason="thermos_pot step 4.1: the gripper's retreat after the release under "
     "the spout knocks the cup over (tilt 90 deg, 5.6 cm off the 3 cm region beneath_spout)")
