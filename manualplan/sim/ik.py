@@ -115,11 +115,13 @@ class IkSolver:
                 for g in plant.GetCollisionGeometriesForBody(body)]
 
     def solve_placing_base(self, targets, seed_q: np.ndarray, heading, *,
-                           touching: tuple = ()) -> IkResult:
+                           touching: tuple = (), clearance: float | None = None,
+                           path_free=None) -> IkResult:
         """Stand the base where every pose in `targets` (one PoseTarget or several) is within
         comfortable reach, facing `heading` (rad, world yaw); tries the base offsets in order
         and returns the solution for the first target. `heading` may be several yaws, tried
-        in order."""
+        in order. `path_free(qs)`, if given, must accept the solved poses in order (the path
+        between them clear), or the next stance is tried."""
         targets = (targets,) if isinstance(targets, PoseTarget) else tuple(targets)
         started = time.perf_counter()
         result = first = None
@@ -145,12 +147,25 @@ class IkSolver:
                 result = IkResult(False, quick.q, 0.0, quick.attempts,
                                   "the position or orientation is out of reach")
                 continue
+            chain = []
             for k, target in enumerate(targets):
-                result = self.solve(target, q, touching=touching, attempts=3)
+                # Where the robot goes now (the stance) keeps clear of the fixed world; only
+                # the later poses may touch what the motion touches (a free object in hand
+                # is touched throughout).
+                near = touching if k else tuple(b for b in touching if b.is_floating_base_body())
+                result = self.solve(target, q, touching=near, attempts=3,
+                                    clearance=clearance if k else None)
                 if not result.ok:
                     break
                 first = result if k == 0 else first
                 q = result.q
+                chain.append(q)
+            if result.ok and path_free is not None and not path_free(chain):
+                # Every pose reachable, but from this stance the arm flips between two of
+                # them through the world (an elbow down into the counter as a door swings).
+                result = IkResult(False, q, 0.0, result.attempts,
+                                  "the arm would sweep into the world between its poses")
+                continue
             if result.ok:
                 break
         elapsed = time.perf_counter() - started
@@ -160,7 +175,8 @@ class IkSolver:
                         f"no base placement reaches it ({result.message})")
 
     def solve(self, target: PoseTarget, seed_q: np.ndarray, *, touching: tuple = (),
-              attempts: int | None = None, collisions: bool = True) -> IkResult:
+              attempts: int | None = None, collisions: bool = True,
+              clearance: float | None = None) -> IkResult:
         """Joint positions putting the tool at `target`, starting from `seed_q` (full q).
 
         `touching`: bodies the tool may touch at this pose (the button, the grasped cup);
@@ -182,7 +198,8 @@ class IkSolver:
             attempts = attempts or self.attempts
             for attempt in range(attempts):
                 initial = seed_q if attempt == 0 else self._perturbed(seed_q)
-                ok, q, message = self._solve_once(target, seed_q, initial, collisions)
+                ok, q, message = self._solve_once(target, seed_q, initial, collisions,
+                                                  clearance)
                 if ok:
                     elapsed = time.perf_counter() - started
                     if collisions:
@@ -218,7 +235,8 @@ class IkSolver:
         return lo, hi
 
     def _solve_once(self, target: PoseTarget, seed_q: np.ndarray, initial_q: np.ndarray,
-                    min_distance: bool = True) -> tuple[bool, np.ndarray, str]:
+                    min_distance: bool = True,
+                    clearance: float | None = None) -> tuple[bool, np.ndarray, str]:
         from pydrake.multibody.inverse_kinematics import InverseKinematics
         from pydrake.solvers import Solve
 
@@ -256,8 +274,9 @@ class IkSolver:
                 world, np.asarray(target.fingers_perpendicular_to, float),
                 station.tool_frame, np.array([0, 1.0, 0]),
                 half - target.approach_tolerance, half + target.approach_tolerance)
-        if min_distance and self.min_distance > 0:
-            ik.AddMinimumDistanceLowerBoundConstraint(self.min_distance, 0.02)
+        distance = self.min_distance if clearance is None else clearance
+        if min_distance and distance > 0:
+            ik.AddMinimumDistanceLowerBoundConstraint(distance, 0.02)
         prog.SetInitialGuess(q, np.clip(initial_q, lower, upper))
         result = Solve(prog)
         solution = result.GetSolution(q)

@@ -229,6 +229,7 @@ def test_simulate_checks_its_outputs_before_it_runs(option, tmp_path, capsys, mo
 
 def _interrupted_after_one_step(executor_cls, plan):
     """Executor.run where step 2 is interrupted: no station needed to test the step loop."""
+    from manualplan.sim.executor import Outcome
     from manualplan.sim.report import Status
     from manualplan.sim.scene import StationConfig
     from manualplan.sim.world import load_world
@@ -239,14 +240,15 @@ def _interrupted_after_one_step(executor_cls, plan):
     executor.skip_unknown = True
     executor.station = SimpleNamespace(config=StationConfig())
     executor.motion = SimpleNamespace(ik_times=[])
+    executor.live = SimpleNamespace(station=SimpleNamespace(observers=[]))
     calls = []
 
-    def run_step(step):
+    def carry_out(step):
         calls.append(step.id)
         if len(calls) == 2:
             raise KeyboardInterrupt
-        return executor._report(step, Status.DONE, "pressed")
-    executor.run_step = run_step
+        return Outcome(executor._report(step, Status.DONE, "pressed"))
+    executor.carry_out = carry_out
     return executor.run(plan), calls
 
 

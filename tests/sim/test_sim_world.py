@@ -110,15 +110,21 @@ def shared_drake_models() -> Path | None:
     return path if (path / "pr2_description" / "urdf" / "pr2_simplified.urdf").is_file() else None
 
 
-# Where the acceptance texts set objects down (Text 1 step 2, Text 2 steps 4 and 9).
+# Where the acceptance texts set objects down (Text 1 step 2, Text 2 steps 4 and 9, the
+# microwave's scenario step 2).
 PLACES = {"thermos_pot": [("cup", "beneath_spout")],
-          "coffee_maker": [("K-Cup", "kcup_housing"), ("coffee cup", "dispense_area")]}
+          "coffee_maker": [("K-Cup", "kcup_housing"), ("coffee cup", "dispense_area")],
+          "microwave": [("cup", "microwave_cavity")]}
 
 
+# Two worlds: every motion of the coffee maker and the microwave is played with physics by
+# the acceptance scenarios (tests/sim/test_sim_acceptance.py), and solving all their motions
+# here would take minutes; `models/check_reach.py worlds/*.yaml` checks them all.
 @pytest.mark.slow
-@pytest.mark.parametrize("world_name", ["thermos_pot", "coffee_maker", "microwave",
-                                        "test_unreachable"])
-def test_every_affordance_is_within_the_pr2s_reach(world_name, monkeypatch):
+@pytest.mark.parametrize("world_name", ["thermos_pot", "test_unreachable"])
+def test_every_motion_of_the_manifest_is_within_the_pr2s_reach(world_name, monkeypatch):
+    # Every pose along each motion, and every segment collision-checked (check_reach solves
+    # the primitives' own keyframes), not just the start poses.
     drake_models = shared_drake_models()
     if drake_models is None:
         pytest.skip("no local drake_models with the PR2 (../shared/drake_models)")
@@ -419,3 +425,39 @@ def test_text2_objects_resolve_and_the_rest_are_reported_unknown():
     # The text's protective sheet is named in the manifest but left out of the model.
     sheet = w.resolve(obj("protective sheet"))
     assert sheet.kind == "not_modelled" and sheet.note
+
+
+# ---------------------------------------------------------------- causal links
+
+
+def test_the_coffee_maker_declares_its_button_opening_the_tank_cover():
+    (cause,) = world("coffee_maker").causes
+    assert (cause.trigger, cause.action, cause.target) == (
+        "water marking button", "opens", "Hot Water Tank cover")
+    assert cause.raising
+
+
+def cause_world(causes: str) -> str:
+    text = world_file("test_hinge").read_text(encoding="utf-8")
+    return text.replace("  elements:\n", "  causes:\n" + textwrap.indent(causes, "  ")
+                        + "  elements:\n", 1)
+
+
+@pytest.mark.parametrize("causes, message", [
+    ("- {when: start button, opens: door}\n", None),
+    ("- {when: start buton, opens: door}\n", "no element named 'start buton'"),
+    ("- {when: door, opens: door}\n", "not a button that can be pressed"),
+    ("- {when: start button, raises: door}\n", "the door has no lift for the start button"),
+    ("- {when: start button}\n", "exactly one of opens, closes, raises, lowers"),
+    ("- {when: start button, opens: door, closes: door}\n", "exactly one of"),
+    ("- {when: start button, spins: door}\n", "unknown key 'spins'"),
+])
+def test_causes_name_a_button_and_a_part_it_moves(causes, message):
+    text = cause_world(causes)
+    if message is None:
+        (cause,) = parse_world(text, Path("w.yaml")).causes
+        assert (cause.trigger, cause.target) == ("start button", "door")
+        return
+    with pytest.raises(SourceError) as err:
+        parse_world(text, Path("w.yaml"))
+    assert message in str(err.value) and str(err.value).startswith("w.yaml:")

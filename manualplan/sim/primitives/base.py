@@ -18,6 +18,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from manualplan.plan.model import ActionKind, Step
+from manualplan.sim.lasting import Lasting
 from manualplan.sim.motion import MotionContext, MotionError
 from manualplan.sim.scene import Station
 from manualplan.sim.world import (
@@ -33,15 +34,13 @@ from manualplan.sim.world import (
 
 @dataclass(frozen=True)
 class Effect:
-    """The measured outcome of a primitive: `ok` only when the check passed."""
+    """The measured outcome of a primitive: `ok` only when the check passed; `already`
+    when the effect held before the step and the robot did nothing."""
 
     ok: bool
     measured: dict[str, Any] = field(default_factory=dict)
     message: str = ""
-
-    def to_json(self) -> dict[str, Any]:
-        """The effect as the report's JSON carries it."""
-        return {"ok": self.ok, "measured": dict(self.measured), "message": self.message}
+    already: bool = False
 
 
 class StepSkipped(Exception):
@@ -64,6 +63,11 @@ def attempt(run: Callable[[], Effect]) -> Effect:
 def rounded(value: float, digits: int = 4) -> float:
     """A measurement as the report shows it: a plain float, rounded."""
     return round(float(value), digits)
+
+
+SUPPORT_PROBE = 0.005   # m under a region's centre where its supporting surface is looked for
+SPOT_GRID = 0.05        # m between the spots tried when a region's centre is taken
+SPOT_ROOM = 0.05        # m kept free around the object at such a spot, for the gripper
 
 
 @dataclass(frozen=True)
@@ -102,9 +106,78 @@ class LiveWorld:
         """The plant joint `ref` names."""
         return joint_of(self.station.plant, ref)
 
+    def joint_position(self, ref: Ref) -> float:
+        """The one-dof joint `ref` names: its position now (rad or m)."""
+        return float(self.joint(ref).GetOnePosition(self.station.plant_context))
+
     def region(self, region: Region) -> RegionInWorld:
         """`region` with its frame's pose now."""
         return RegionInWorld(region, self.station.frame_pose(self.frame(region.frame)))
+
+    def support_of(self, region: Region):
+        """The body an object set down in `region` rests on: the one whose collision
+        geometry is nearest a point just under the region's centre (the cavity floor, the
+        counter under a spout), never a free object or the robot."""
+        X_WF = self.station.frame_pose(self.frame(region.frame))
+        return self.support_under(X_WF.multiply(np.asarray(region.center, float)))
+
+    def support_under(self, p_W):
+        """The fixed body whose collision geometry is nearest a point just under `p_W`
+        (what an object standing there rests on); the world body if none is near."""
+        from pydrake.multibody.tree import BodyIndex
+
+        station = self.station
+        plant, inspector = station.plant, station.scene_graph.model_inspector()
+        below = np.asarray(p_W, float) - [0.0, 0.0, SUPPORT_PROBE]
+        query = station.scene_graph.get_query_output_port().Eval(
+            station.scene_graph.GetMyContextFromRoot(station.context))
+        candidates = []
+        for found in query.ComputeSignedDistanceToPoint(below, threshold=0.05):
+            body = plant.GetBodyFromFrameId(inspector.GetFrameId(found.id_G))
+            if body.model_instance() != station.robot and not body.is_floating_base_body():
+                candidates.append((found.distance, int(body.index())))
+        if not candidates:
+            return plant.world_body()
+        return plant.get_body(BodyIndex(min(candidates)[1]))
+
+    def free_spot(self, region: RegionInWorld, body) -> np.ndarray:
+        """Where in `region` the free `body` can be set down: the region's centre unless
+        something stands there (a counter's centre under the appliance on it), else the free
+        spot nearest the robot on a `SPOT_GRID` grid, with `SPOT_ROOM` around the body's
+        footprint, inside the box and clear of the rest for the fingers. A spot is free when
+        no geometry but the support's, the body's own and the robot's is that near its axis,
+        from its bottom to its top."""
+        radius, height = footprint(self.station, body)
+        support = self.support_of(region.region)
+        centre = region.center_W()
+        if self._clear(centre, radius, height, (body, support)):
+            return centre
+        half = np.asarray(region.region.size, float)[:2] / 2 - radius - SPOT_ROOM
+        if np.any(half < 0):
+            return centre
+        xs, ys = (np.arange(-h, h + 1e-9, SPOT_GRID) if h > 0 else np.zeros(1) for h in half)
+        local = np.asarray(region.region.center, float)
+        spots = [region.X_WF.multiply(local + [x, y, 0.0]) for x in xs for y in ys]
+        # Nearest the robot: the arm reaches across the counter, not round the appliance.
+        base = self.station.body_pose(self.station.plant.GetBodyByName(
+            "base_link", self.station.robot)).translation()
+        spots.sort(key=lambda p: float(np.linalg.norm((p - base)[:2])))
+        return next((p for p in spots
+                     if self._clear(p, radius, height, (body, support), SPOT_ROOM)), centre)
+
+    def _clear(self, p_W, radius: float, height: float, own: tuple, room: float = 0.0) -> bool:
+        station = self.station
+        plant, inspector = station.plant, station.scene_graph.model_inspector()
+        query = station.scene_graph.get_query_output_port().Eval(
+            station.scene_graph.GetMyContextFromRoot(station.context))
+        reach = min(radius, height / 2)
+        mine = {int(b.index()) for b in own}
+        for z in np.linspace(reach, height - reach, 3):
+            for found in query.ComputeSignedDistanceToPoint(p_W + [0.0, 0.0, z], reach + room):
+                other = plant.GetBodyFromFrameId(inspector.GetFrameId(found.id_G))
+                if other.model_instance() != station.robot and int(other.index()) not in mine:
+                    return False
+        return True
 
     def position(self, element: Element) -> np.ndarray:
         """Where the element's body (its origin) is in the world now."""
@@ -127,11 +200,12 @@ class Gripper:
 
 @dataclass(frozen=True)
 class Task:
-    """One step as a primitive receives it: the step and the element it names, the world
-    and robot to act with, and, for a primitive that `takes_location`, where to."""
+    """One step as a primitive receives it: the step and the element it names (None for a
+    primitive that `needs_element` not), the world and robot to act with, and, for a
+    primitive that `takes_location`, where to."""
 
     step: Step
-    element: Element
+    element: Element | None
     live: LiveWorld
     motion: MotionContext
     gripper: Gripper
@@ -151,6 +225,9 @@ class Primitive(ABC):
     kinds: ClassVar[tuple[ActionKind, ...]] = ()
     affordances: ClassVar[tuple[str, ...]] = ()
     takes_location: ClassVar[bool] = False
+    # False for a primitive that acts on no element (wait): the executor neither resolves
+    # the step's object nor needs one, and `Task.element` is None.
+    needs_element: ClassVar[bool] = True
     # What an element without the affordances lacks, said after its kind; {action} is the
     # step's verb. None: "it has no <affordances> to {action}".
     lacking: ClassVar[str | None] = None
@@ -169,3 +246,33 @@ class Primitive(ABC):
     @abstractmethod
     def run(self, task: Task) -> Effect:
         """Carry out the step with physics and measure it (or raise StepSkipped)."""
+
+    def lasting(self, task: Task, effect: Effect) -> tuple[Lasting, ...]:
+        """What the step's (successful) effect should keep true after it, read right after
+        `run`: the executor checks these again after every later step and at the end.
+        None by default: a press is over when the key springs back."""
+        return ()
+
+
+def footprint(station: Station, body) -> tuple[float, float]:
+    """(the radius around its origin's vertical axis, the height above its origin) of a body's
+    collision geometry; boxes, cylinders and spheres measured, anything else as a 5 cm
+    sphere."""
+    from pydrake.geometry import Box, Cylinder, Sphere
+
+    inspector = station.scene_graph.model_inspector()
+    radius = height = 0.0
+    for g in station.plant.GetCollisionGeometriesForBody(body):
+        shape, X_BG = inspector.GetShape(g), inspector.GetPoseInFrame(g)
+        if isinstance(shape, Box):
+            r, h = np.hypot(shape.width(), shape.depth()) / 2, shape.height() / 2
+        elif isinstance(shape, Cylinder):
+            r, h = shape.radius(), shape.length() / 2
+        elif isinstance(shape, Sphere):
+            r = h = shape.radius()
+        else:
+            r = h = 0.05
+        p = X_BG.translation()
+        radius = max(radius, float(np.hypot(p[0], p[1])) + r)
+        height = max(height, float(p[2]) + h)
+    return radius, height

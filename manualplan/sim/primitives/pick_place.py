@@ -14,6 +14,7 @@ import numpy as np
 
 from manualplan.plan.model import ActionKind
 from manualplan.sim.ik import PoseTarget
+from manualplan.sim.lasting import HeldBy, Lasting, RestsIn
 from manualplan.sim.motion import (
     Keyframe,
     MotionContext,
@@ -42,6 +43,10 @@ OFF_SUPPORT = 0.03        # m the object must rise to count as picked
 SLIP = 0.02               # m the object may shift in the gripper while lifted
 UPRIGHT_DEG = 15.0
 SET_DOWN = -0.003              # m below the target height the tool goes before letting go
+POCKET_CLEARANCE = 0.003       # m the fingers keep from a receptacle's walls
+POCKET_RELEASE = 0.4           # rad: wide enough to let a pod go, narrow enough for its pocket
+INTO_APPROACH = 0.17           # m: an object put into a receptacle (a microwave) comes from
+                               # this far in front, so the arm is clear of it before and after
 CORRECTION_TOLERANCE = 0.003   # m of horizontal miss left uncorrected before lowering
 
 
@@ -77,10 +82,14 @@ class GraspOption:
 
 
 def pick(ctx: MotionContext, body, grasps: list[GraspOption], lift: float = LIFT,
-         container=None) -> Effect:
-    """Grasp `body` by the first of `grasps` the robot can reach and lift it by `lift` m.
-    `container`: a region (with `contains(p_W)`) the body must leave."""
-    return attempt(lambda: _pick(ctx, body, grasps, lift, container))
+         container=None, support=None) -> Effect:
+    """Grasp `body` by the first of `grasps` the robot can reach and lift it by `lift` m off
+    `support` (the body it stands on). `container`: a region (with `contains(p_W)`) the body
+    must leave. From the grasp on, the collision checks carry the body with the gripper."""
+    effect = attempt(lambda: _pick(ctx, body, grasps, lift, container, support))
+    if not effect.ok:
+        ctx.checks.release()
+    return effect
 
 
 def first_reachable(ctx: MotionContext, candidates, frames_for):
@@ -129,29 +138,40 @@ def grasp_poses(station, start, grasps: list[GraspOption]) -> list[GraspPose]:
     return poses
 
 
-def _pick(ctx, body, grasps, lift, container) -> Effect:
+def grasp_target(pose: GraspPose, **offsets) -> PoseTarget:
+    """The tool pose for a grasp (moved `back` against its approach and `up`)."""
+    return side_grasp(pose.point, pose.approach, fingers_normal=pose.fingers_normal, **offsets)
+
+
+def pick_frames(pose: GraspPose, body, lift: float = LIFT) -> list[Keyframe]:
+    """The keyframes up to the grasp: to the pre-grasp (the base placed so the lift is in
+    reach too), onto the object, close."""
+    return [Keyframe("pre-grasp", grasp_target(pose, back=PRE_GRASP), GRIPPER_OPEN,
+                     move_base=True, base_for=grasp_target(pose, up=lift), touching=(body,)),
+            Keyframe("grasp", grasp_target(pose), touching=(body,)),
+            Keyframe("close", gripper=GRIPPER_CLOSED, duration=0.8)]
+
+
+def lift_frame(pose: GraspPose, body, support, lift: float = LIFT) -> Keyframe:
+    """Straight up by `lift` m, off `support`."""
+    return Keyframe("lift", grasp_target(pose, up=lift), touching=(body, support), careful=True)
+
+
+def _pick(ctx, body, grasps, lift, container, support) -> Effect:
     station = ctx.station
     start = station.body_pose(body)
-
-    def at(pose: GraspPose, **offsets):
-        return side_grasp(pose.point, pose.approach, fingers_normal=pose.fingers_normal,
-                          **offsets)
-
-    def approach_frames(pose: GraspPose):
-        return [Keyframe("pre-grasp", at(pose, back=PRE_GRASP), GRIPPER_OPEN, move_base=True,
-                         base_for=at(pose, up=lift), touching=(body,)),
-                Keyframe("grasp", at(pose), touching=(body,)),
-                Keyframe("close", gripper=GRIPPER_CLOSED, duration=0.8)]
 
     # The pre-grasp, grasp and lift poses of the chosen grasp all solve, clear of the world
     # but for the object itself (IK's minimum distance), before the robot moves.
     try:
-        pose, knots = first_reachable(ctx, grasp_poses(station, start, grasps), approach_frames)
+        pose, knots = first_reachable(ctx, grasp_poses(station, start, grasps),
+                                      lambda pose: pick_frames(pose, body, lift))
     except MotionError as e:
         return unreachable(e, grasps_tried=[g.label for g in grasps])
     play_knots(ctx, knots)
     held_offset = station.tool_pose().inverse().multiply(station.body_pose(body).translation())
-    run_keyframes(ctx, [Keyframe("lift", at(pose, up=lift), touching=(body,), careful=True)])
+    ctx.checks.hold(body)
+    run_keyframes(ctx, [lift_frame(pose, body, support, lift)])
     station.settle(0.2)
     end = station.body_pose(body).translation()
     rise = end[2] - start.translation()[2]
@@ -159,6 +179,8 @@ def _pick(ctx, body, grasps, lift, container) -> Effect:
     held = station.robot_touches(body)
     measured = {"grasp": pose.option.label, "rise_m": rounded(rise),
                 "slip_in_gripper_m": rounded(slip), "in_contact": held,
+                # Two fingers squeeze: each pushes with half the robot's contact force.
+                "grip_force_n": rounded(station.robot_contact_force(body) / 2, 1),
                 "gripper_rad": rounded(station.joint_position("r_gripper_l_finger_joint"))}
     if container is not None:
         measured["out_of_container"] = not container.contains(end)
@@ -170,6 +192,60 @@ def _pick(ctx, body, grasps, lift, container) -> Effect:
            "slipped in the gripper" if slip >= SLIP else
            "not held by the gripper" if not held else "still inside its container")
     return Effect(False, measured, f"pick failed: {why}")
+
+
+@dataclass(frozen=True)
+class PlaceWay:
+    """How a held object goes in to be set down: the tool's pose over the target
+    (`tool_target`, `approach`, `fingers_normal`), the level direction it comes in along,
+    and whether from above (into a receptacle) or level (onto a surface)."""
+
+    tool_target: np.ndarray
+    approach: np.ndarray
+    fingers_normal: np.ndarray | None
+    level: np.ndarray
+    from_above: bool
+    back: float = PRE_GRASP       # m in front of the target the approach starts
+
+    @classmethod
+    def candidates(cls, tool_target, approach, fingers_normal, level,
+                   from_above: bool) -> list[PlaceWay]:
+        """The ways to try, best first: into a receptacle from INTO_APPROACH in front (clear
+        of a cavity's front), then from PRE_GRASP (a pocket the arm reaches over)."""
+        backs = (INTO_APPROACH, PRE_GRASP) if from_above else (PRE_GRASP,)
+        return [cls(tool_target, approach, fingers_normal, level, from_above, b) for b in backs]
+
+    @property
+    def clearance(self) -> float:
+        """m above the set-down height the object comes in at."""
+        return 0.06 if self.from_above else 0.015
+
+    def at(self, back: float = 0.0, up: float = 0.0, shift=np.zeros(3)) -> PoseTarget:
+        """The tool pose `back` m before the target, `up` m above it, moved by `shift`."""
+        # Back off level (not along a tilted approach), so the carried object comes in
+        # from in front of the appliance rather than through its top.
+        return side_grasp(self.tool_target + shift - back * self.level, self.approach,
+                          fingers_normal=self.fingers_normal, up=up)
+
+    def frames(self, touching: tuple) -> list[Keyframe]:
+        """Before the target (the base placed for all of it), over it, down onto it."""
+        up = self.clearance
+        # Into a receptacle the fingers pass its walls closely (never touching them).
+        near = POCKET_CLEARANCE if self.from_above else None
+        return [Keyframe("before the target", self.at(back=self.back, up=up), move_base=True,
+                         base_for=(self.at(up=up), self.at(up=SET_DOWN)), touching=touching,
+                         careful=True, clearance=near),
+                Keyframe("over the target" if self.from_above else "slide in", self.at(up=up),
+                         touching=touching, careful=True, clearance=near),
+                Keyframe("lower", self.at(up=SET_DOWN), touching=touching, careful=True,
+                         clearance=near)]
+
+
+def enters_from_above(relation: str, kind: str) -> bool:
+    """Whether an object put `relation` an element of `kind` comes from above: into a
+    receptacle or a fixed appliance's cavity ("in"); "in" a mere area or on a surface ("in
+    the dispense area", under a head it would hit from above) it comes in level."""
+    return relation_key(relation) == "in" and kind not in ("region", "support")
 
 
 def place(ctx: MotionContext, body, target, region, *, from_above: bool = False,
@@ -196,20 +272,13 @@ def _place(ctx, body, target, region, from_above, near, upright_deg) -> Effect:
     level = (level / np.linalg.norm(level) if np.linalg.norm(level) > 0.2
              else horizontal_approach(station, tool_target))
 
-    def at(back=0.0, up=0.0, shift=np.zeros(3)):
-        # Back off level (not along a tilted approach), so the carried object comes in
-        # from in front of the appliance rather than through its top.
-        return side_grasp(tool_target + shift - back * level, approach,
-                          fingers_normal=fingers_normal, up=up)
-
-    clearance = 0.06 if from_above else 0.015
     touching = (body, *near)
-    run_keyframes(ctx, [
-        Keyframe("before the target", at(back=PRE_GRASP, up=clearance), move_base=True,
-                 base_for=(at(up=clearance), at(up=SET_DOWN)), touching=touching, careful=True),
-        Keyframe("over the target" if from_above else "slide in", at(up=clearance),
-                 touching=touching, careful=True),
-    ])
+    way, knots = first_reachable(
+        ctx, PlaceWay.candidates(tool_target, approach, fingers_normal, level, from_above),
+        lambda w: w.frames(touching)[:2])
+    play_knots(ctx, knots)
+    at, clearance, back = way.at, way.clearance, way.back
+    pocket = POCKET_CLEARANCE if from_above else None
     # Measured correction: the arm's tracking error and the grasp's give shift the object by
     # a centimetre or two; move the tool by what the object still misses before lowering.
     shift = np.zeros(3)
@@ -220,16 +289,25 @@ def _place(ctx, body, target, region, from_above, near, upright_deg) -> Effect:
             break
         try:
             run_keyframes(ctx, [Keyframe("correct", at(up=clearance, shift=shift + miss),
-                                         touching=touching, careful=True)])
+                                         touching=touching, careful=True, clearance=pocket)])
         except MotionError:
             break       # set down uncorrected: the region check below still measures it
         shift = shift + miss
     run_keyframes(ctx, [
         # Down onto the support (a little into it: the grasp gives) so the support's friction
         # holds the object while the fingers open, instead of a finger dragging it along.
-        Keyframe("lower", at(up=SET_DOWN, shift=shift), touching=touching, careful=True),
-        Keyframe("release", gripper=GRIPPER_OPEN, duration=1.0),
-        Keyframe("retreat", at(back=PRE_GRASP, up=0.02, shift=shift), touching=touching),
+        Keyframe("lower", at(up=SET_DOWN, shift=shift), touching=touching, careful=True,
+                 clearance=pocket),
+        # Set down level (under a spout), the fingers open wide: at 0.4 rad the cup caught on
+        # one as the gripper slid back out, and came out of the region with it.
+        Keyframe("release", gripper=POCKET_RELEASE if from_above else GRIPPER_OPEN,
+                 duration=1.0),
+    ])
+    ctx.checks.release()
+    # Out the way it came in: up clear of the object, then back along the approach.
+    run_keyframes(ctx, [
+        Keyframe("lift off", at(up=clearance, shift=shift), touching=touching, clearance=pocket),
+        Keyframe("retreat", at(back=back, up=clearance, shift=shift), touching=near),
     ])
     station.settle(0.3)
     pose = station.body_pose(body)
@@ -283,7 +361,7 @@ class PickUp(Primitive):
         element, live, holding = task.element, task.live, task.gripper.holding
         if holding is not None:
             if holding.name == element.name:
-                raise StepSkipped(f"the {element.name} is already in the gripper")
+                return Effect(True, {}, f"already holding the {element.name}", already=True)
             raise StepSkipped(f"the gripper already holds the {holding.name}")
         container = None
         if task.step.kind is ActionKind.REMOVE:
@@ -291,15 +369,23 @@ class PickUp(Primitive):
             container = next((r for r in map(live.region, live.world.regions)
                               if r.contains(at)), None)
         grasps = [grasp_option(live, element, g) for g in element.grasps]
-        effect = pick(task.motion, live.body(element.body), grasps, container=container)
+        effect = pick(task.motion, live.body(element.body), grasps, container=container,
+                      support=live.support_under(live.position(element)))
         if effect.ok:
             task.gripper.holding = element
         return effect
 
+    def lasting(self, task: Task, effect: Effect) -> tuple[Lasting, ...]:
+        """The object stays in the gripper, where it sits now."""
+        station, body = task.live.station, task.live.body(task.element.body)
+        offset = station.tool_pose().inverse().multiply(station.body_pose(body).translation())
+        return (HeldBy(task.element.name, task.element.body, tuple(map(float, offset)), SLIP),)
+
 
 class PutDown(Primitive):
     """place / insert a graspable object at the step's location (picked up first unless it
-    is in the gripper); into a receptacle ("in") it comes from above."""
+    is in the gripper); into a receptacle ("in" a receptacle or a fixed appliance's cavity)
+    it comes from above, onto anything else (in an area, on a surface, beneath) level."""
 
     kinds = (ActionKind.PLACE, ActionKind.INSERT)
     affordances = ("grasps",)
@@ -315,21 +401,28 @@ class PutDown(Primitive):
         """Carry the object (picking it up first if need be) and set it down in the region."""
         element, live, region = task.element, task.live, task.target
         holding = task.gripper.holding
+        resting = RestsIn(element.name, element.body, region.region).check(live)
+        if holding is None and resting.holds:
+            return Effect(True, resting.measured, f"already in {region.region.name}",
+                          already=True)
         if holding is None or holding.name != element.name:
             picked = PICK_UP.run(task)
             if not picked.ok:
                 return picked
-        into = relation_key(task.step.location.relation) == "in"
-        # The gripper works close to the whole appliance the region belongs to (a raised
-        # facing above a K-Cup housing), not only the body the region is on.
-        plant = live.station.plant
-        host = live.frame(region.region.frame).body().model_instance()
-        near = tuple(plant.get_body(b) for b in plant.GetBodyIndices(host))
-        effect = place(task.motion, live.body(element.body), region.center_W(), region,
-                       from_above=into, near=near)
+        named = live.world.resolve(task.step.location.object)
+        into = enters_from_above(task.step.location.relation, named.kind)
+        # Only the surface the object is set down on may be touched; the rest of the
+        # appliance (its walls, a raised facing) is kept clear of like everything else.
+        body = live.body(element.body)
+        effect = place(task.motion, body, live.free_spot(region, body), region,
+                       from_above=into, near=(live.support_of(region.region),))
         if effect.ok:
             task.gripper.holding = None
         return effect
+
+    def lasting(self, task: Task, effect: Effect) -> tuple[Lasting, ...]:
+        """The object stays in the region, upright and let go."""
+        return (RestsIn(task.element.name, task.element.body, task.target.region),)
 
 
 PICK_UP = PickUp()
