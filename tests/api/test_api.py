@@ -154,5 +154,5 @@ def test_simulate_runs_a_manual_and_reports_each_step():
     report = manualplan.simulate("Press the Lock/Unlock key.", TEST_WORLDS / "test_press.yaml",
                                  drake_models=DRAKE_MODELS, on_step=seen.append)
     assert isinstance(report, manualplan.Report) and report.ok
-    assert [(s.step_id, s.kind, s.status.value) for s in report.steps] == [("1.1", "press", "done")]
+    assert [(s.id, s.kind, s.status.value) for s in report.steps] == [("1.1", "press", "done")]
     assert seen == list(report.steps)
