@@ -27,6 +27,9 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+from manualplan.cli.progress import Progress  # noqa: E402
+
 MANUALS = REPO / "tests" / "data" / "manuals"
 
 
@@ -83,8 +86,6 @@ def main() -> int:
     parser.add_argument("--no-dask", action="store_true", help="leave the Dask run out")
     parser.add_argument("-q", "--quiet", action="store_true", help="show no progress")
     args = parser.parse_args()
-    sys.path.insert(0, str(REPO))
-    from manualplan.cli.progress import Progress
     if args.manuals < 1 or args.jobs < 2:
         parser.error("--manuals must be 1 or more and --jobs 2 or more")
     dask = not args.no_dask and importlib.util.find_spec("distributed") is not None

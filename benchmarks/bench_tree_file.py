@@ -21,6 +21,9 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+from manualplan.cli.progress import Progress  # noqa: E402
+
 TREEBANK = REPO / "manualplan" / "parse" / "treebank" / "instructions-train.mrg"
 
 # The peer: the same count with the file read whole, then parsed whole, then matched.
@@ -71,8 +74,6 @@ def main() -> int:
     parser.add_argument("--no-peer", action="store_true", help="leave out the whole-file run")
     parser.add_argument("-q", "--quiet", action="store_true", help="show no progress")
     args = parser.parse_args()
-    sys.path.insert(0, str(REPO))
-    from manualplan.cli.progress import Progress
     with tempfile.TemporaryDirectory(prefix="manualplan-bench-trees-") as tmp, \
             Progress.for_command(args.quiet) as progress:
         path = Path(tmp) / "trees.mrg"

@@ -178,7 +178,7 @@ class _Discourse:
             if r.plural != plural:
                 continue
             same_number = same_number or r
-            if not (as_place or not r.place):
+            if r.place and not as_place:     # a place, where an object is wanted
                 continue
             if things_only and _is_substance(r):
                 first_fit = first_fit or r      # it, unless a thing nearby fits too

@@ -158,8 +158,8 @@ class _Crossed(_Watch):
 
     def check(self, live, contacts, applies):
         position = live.joint_position(self._part().joint)
-        past, crossed = self._past(position), self._past(position) and not self.was_past
-        self.was_past = past
+        past = self._past(position)
+        crossed, self.was_past = past and not self.was_past, past
         if applies and crossed:
             threshold = self._part().threshold(self.raising)
             return (f"the {self.element.name}'s joint at {position:.2f}, past "
